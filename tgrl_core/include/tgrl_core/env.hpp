@@ -1,0 +1,25 @@
+// The environment interface. Implementations live in tgrl_envs; the ROS sim node wraps any of them.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "tgrl_core/types.hpp"
+
+namespace tgrl {
+
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual std::string name() const = 0;
+  virtual ObsSpec student_obs_spec() const = 0;
+  virtual ObsSpec teacher_obs_spec() const = 0;
+  virtual ActionSpec action_spec() const = 0;
+  virtual int max_steps() const = 0;
+  /// Starts an episode; all randomness of the episode derives from `seed`.
+  virtual Observation reset(uint64_t seed) = 0;
+  /// Advances one control step. Throws InvalidInput for a malformed action (wrong size, NaN,
+  /// out of range) without changing the state.
+  virtual StepResult step(const Vec& action) = 0;
+};
+
+}  // namespace tgrl

@@ -1,0 +1,68 @@
+// Plain value types shared by environments, teachers and algorithms. No ROS, no torch.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tgrl {
+
+using Vec = std::vector<float>;
+
+/// Shape of an observation: {D} for a vector, {C, H, W} for an image (row-major, CHW).
+struct ObsSpec {
+  std::vector<int64_t> shape;
+  int64_t size() const {
+    int64_t n = 1;
+    for (auto s : shape) n *= s;
+    return n;
+  }
+  bool is_image() const { return shape.size() == 3; }
+};
+
+/// Discrete(n): actions are one float holding the index 0..n-1. Box(n): n floats in [low, high].
+struct ActionSpec {
+  enum class Kind { Discrete, Box };
+  Kind kind = Kind::Discrete;
+  int64_t n = 0;
+  Vec low, high;  // Box only
+  bool discrete() const { return kind == Kind::Discrete; }
+  /// Number of floats that store one action in the replay buffer.
+  int64_t stored_size() const { return discrete() ? 1 : n; }
+  /// Size of a teacher distribution: n probabilities, or n means followed by n stds.
+  int64_t dist_size() const { return discrete() ? n : 2 * n; }
+};
+
+/// A teacher's action distribution: categorical probabilities, or a diagonal Gaussian.
+struct ActionDist {
+  Vec probs;      // Discrete: n probabilities summing to 1
+  Vec mean, std;  // Box: n means, n standard deviations
+  /// Flattened as stored in the replay buffer (ActionSpec::dist_size floats).
+  Vec flat() const {
+    if (!probs.empty()) return probs;
+    Vec v(mean);
+    v.insert(v.end(), std.begin(), std.end());
+    return v;
+  }
+};
+
+/// What the student and the teacher see at one time step.
+struct Observation {
+  Vec student;  // ObsSpec of Env::student_obs_spec()
+  Vec teacher;  // privileged, Env::teacher_obs_spec()
+};
+
+struct StepResult {
+  Observation obs;
+  double reward = 0.0;
+  bool terminated = false;  // a terminal state: no bootstrapping
+  bool truncated = false;   // time limit: bootstrapping from obs
+  bool success = false;
+};
+
+/// Thrown for invalid actions, observations or messages (size, NaN, range).
+struct InvalidInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace tgrl

@@ -1,0 +1,9 @@
+# tgrl_envs: environments and teachers (MuJoCo + urdfdom for the hand, later). No ROS.
+add_library(tgrl_envs STATIC
+  src/registry.cpp
+  src/tiger_door.cpp
+  src/png.cpp
+)
+target_include_directories(tgrl_envs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tgrl_envs PUBLIC tgrl_core_base PNG::PNG)
+target_compile_options(tgrl_envs PRIVATE -Wall -Wextra)

@@ -1,0 +1,1 @@
+# catkin part 2: node targets (none yet).
