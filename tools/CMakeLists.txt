@@ -1,4 +1,13 @@
-# command-line tools
+# Command-line tools and the run assembly shared with the ROS learner node.
+add_library(tgrl_run STATIC run_setup.cpp)
+target_include_directories(tgrl_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tgrl_run PUBLIC tgrl_core tgrl_envs)
+
+add_executable(tgrl_train tgrl_train.cpp)
+target_link_libraries(tgrl_train tgrl_run CLI11::CLI11)
 
 add_executable(tgrl_render tgrl_render.cpp)
 target_link_libraries(tgrl_render tgrl_envs CLI11::CLI11)
+
+add_executable(tgrl_bench tgrl_bench.cpp)
+target_link_libraries(tgrl_bench tgrl_core CLI11::CLI11)

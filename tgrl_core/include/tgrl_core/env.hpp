@@ -2,6 +2,8 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tgrl_core/types.hpp"
 
@@ -20,6 +22,8 @@ class Env {
   /// Advances one control step. Throws InvalidInput for a malformed action (wrong size, NaN,
   /// out of range) without changing the state.
   virtual StepResult step(const Vec& action) = 0;
+  /// Task-specific facts about the episode so far (e.g. "pressed_button"), averaged by evaluation.
+  virtual std::vector<std::pair<std::string, double>> episode_info() const { return {}; }
 };
 
 }  // namespace tgrl

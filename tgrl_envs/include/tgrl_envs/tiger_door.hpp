@@ -73,6 +73,9 @@ class TigerDoor : public Env {
   /// Throws InvalidInput for a malformed action (state unchanged) and std::logic_error when
   /// called before reset() or after the episode ended.
   StepResult step(const Vec& action) override;
+  std::vector<std::pair<std::string, double>> episode_info() const override {
+    return {{"pressed_button", lit_ ? 1.0 : 0.0}};
+  }
 
   /// A noiseless kPixels x kPixels RGB8 frame (row-major, 3 bytes per pixel) of the current
   /// state; goal and trap are coloured only once lit, like the student image.

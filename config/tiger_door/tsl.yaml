@@ -1,0 +1,36 @@
+# TSL (teacher-student learning: RL on the cross-entropy reward) on Tiger Door, same budget and machinery as tgrl.yaml.
+seed: 0
+threads: 1
+env:
+  name: tiger_door
+  obs: vector        # pixels: the paper's noisy 42x42x3 image (slower on CPU); vector: same content, 30 floats
+  noise: 0.05
+  max_steps: 100
+teacher:
+  name: oracle
+  success_rate: 1.0  # 0.8 / 0.4: the paper's sub-optimal teachers (Table 1)
+algo:
+  name: tsl
+  loss: rl          # supervised: cross-entropy to the teacher on student data
+  gamma: 0.9
+  tau: 0.005
+  lr: 3.0e-4
+  entropy: 1.0       # fixed entropy weight; 0.1 lets the policy saturate on a wrong action before Q_I is fit
+  epsilon: 0.1
+  ce_clip: 18.0
+  net:
+    recurrent: true
+    lstm: 128
+    obs_embed: 16
+    action_embed: 16
+    mlp: [128, 128]
+train:
+  env_steps: 10000
+  episodes_per_iter: 5
+  updates_per_iter: 100
+  batch: 32
+  start_episodes: 5
+  eval_every: 2
+  eval_episodes: 20
+  final_eval_episodes: 100
+  checkpoint_every: 10

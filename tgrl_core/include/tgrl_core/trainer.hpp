@@ -1,0 +1,88 @@
+// The training loop of Algorithm 1: collect N episodes (half with pi, half with pi_R when the
+// algorithm has one) into one buffer, run K updates, let the algorithm take its dual step,
+// evaluate, log, checkpoint. It sees environments only through the Env interface, so the same
+// loop runs in-process or over ROS.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tgrl_core/algorithm.hpp"
+#include "tgrl_core/config.hpp"
+#include "tgrl_core/env.hpp"
+#include "tgrl_core/replay_buffer.hpp"
+#include "tgrl_core/teacher.hpp"
+
+namespace tgrl {
+
+struct TrainConfig {
+  int64_t env_steps = 10000;         // budget of training environment steps
+  int64_t episodes_per_iter = 5;     // N_collect
+  int64_t updates_per_iter = 500;    // N_update
+  int64_t batch = 32;                // sequences per update
+  int64_t start_episodes = 5;        // updates start once the buffer holds this many episodes
+  int64_t eval_every = 5;            // iterations between evaluations
+  int64_t eval_episodes = 20;        // deterministic episodes per evaluation
+  int64_t final_eval_episodes = 100; // deterministic episodes of the final evaluation
+  int64_t checkpoint_every = 10;     // iterations between checkpoints (0: only at the end)
+  bool checkpoint_buffer = true;     // store the replay buffer too (needed for an exact resume)
+  double target_success = 0.95;      // report env steps and wall time to this eval success
+  bool stop_at_target = false;       // end training at the first evaluation reaching the target
+  ReplayConfig replay;
+  static TrainConfig from(ConfigReader r);
+};
+
+struct EvalResult {
+  double success_rate = 0, mean_return = 0, mean_length = 0;
+  int64_t episodes = 0;
+  std::vector<std::pair<std::string, double>> info;  // averaged Env::episode_info()
+  double agreement = 0;  // fraction of steps where argmax pi == argmax teacher (discrete)
+};
+
+/// Runs one episode with `actor`, labelling every visited step with the teacher (if any).
+Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, bool deterministic,
+                    std::mt19937_64& rng, PolicyId who, double* agreement = nullptr);
+
+class Trainer {
+ public:
+  Trainer(TrainConfig cfg, std::unique_ptr<Env> env, std::unique_ptr<Env> eval_env,
+          std::unique_ptr<Teacher> teacher, std::unique_ptr<Algorithm> algo, std::string out_dir, uint64_t seed);
+  /// Trains until the budget; writes metrics.csv, final_eval.json, policy.pt and checkpoints.
+  void run();
+  /// One iteration (collect, update, dual step, maybe evaluate/checkpoint). False once the budget is spent.
+  bool iterate();
+  EvalResult evaluate(int64_t episodes, uint64_t seed_base);
+  void save_checkpoint(const std::string& path) const;
+  void load_checkpoint(const std::string& path);
+  std::string checkpoint_path() const { return out_dir_ + "/checkpoint.tgrl"; }
+  int64_t env_steps() const { return env_steps_; }
+  int64_t iterations() const { return iterations_; }
+  Algorithm& algorithm() { return *algo_; }
+  /// Progress lines go here (stdout by default).
+  std::function<void(const std::string&)> log = nullptr;
+
+ private:
+  void write_metrics_row(const EvalResult& ev);
+  void write_final(const EvalResult& ev);
+  double wall() const;
+  TrainConfig cfg_;
+  std::unique_ptr<Env> env_, eval_env_;
+  std::unique_ptr<Teacher> teacher_;
+  std::unique_ptr<Algorithm> algo_;
+  std::unique_ptr<Actor> actor_main_, actor_aux_;
+  ReplayBuffer buffer_;
+  std::string out_dir_;
+  std::mt19937_64 rng_;
+  double start_time_;  // steady clock seconds at construction or resume
+  int64_t env_steps_ = 0, episodes_ = 0, iterations_ = 0, updates_ = 0;
+  int64_t steps_to_target_ = -1;
+  double wall_to_target_ = -1, wall_offset_ = 0, update_seconds_ = 0;
+  double recent_success_ = 0, recent_return_ = 0;  // over the last iteration's main-policy episodes
+  Stats last_stats_;
+  std::string metrics_csv_;  // everything written to metrics.csv (restored on resume)
+};
+
+}  // namespace tgrl

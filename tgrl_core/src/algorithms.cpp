@@ -1,0 +1,86 @@
+// The algorithm registry: the one list of learners. A new one is a file plus a line here.
+#include <dlfcn.h>
+
+#include "guided_sac_discrete.hpp"
+#include "tgrl_core/algorithm.hpp"
+
+namespace tgrl {
+
+namespace {
+
+std::unique_ptr<Algorithm> make_guided(const std::string& name, const AlgorithmContext& ctx, ConfigReader& r,
+                                       Guidance g) {
+  if (!ctx.action.discrete())
+    throw ConfigError(r.where("name") + ": '" + name + "' on continuous actions is not implemented yet");
+  auto cfg = DiscreteSacConfig::from(r);
+  return std::make_unique<GuidedSacDiscrete>(name, ctx, cfg, g);
+}
+
+std::unique_ptr<Algorithm> make_tgrl(const AlgorithmContext& ctx, ConfigReader& r) {
+  Guidance g;
+  g.kind = Guidance::Kind::Tgrl;
+  g.lagrange.alpha = r.get_double("alpha", 3.0, 1e-9, 1e6);
+  g.lagrange.lambda_init = r.get_double("lambda_init", 9.0, 0.0, 1e9);
+  g.lagrange.mu = r.get_double("mu", 3e-3, 0.0, 1e6);
+  g.lagrange.scale_decay = r.get_double("scale_decay", 0.99, 0.0, 0.999999);
+  g.estimator = r.get_enum("estimator", "buffer", {"buffer", "monte_carlo"}) == "buffer"
+                    ? Guidance::Estimator::Buffer
+                    : Guidance::Estimator::MonteCarlo;
+  g.lambda_per_update = r.get_enum("lambda_step", "update", {"update", "iteration"}) == "update";
+  return make_guided("tgrl", ctx, r, g);
+}
+
+std::unique_ptr<Algorithm> make_fixed(const AlgorithmContext& ctx, ConfigReader& r) {
+  Guidance g;
+  g.kind = Guidance::Kind::Fixed;
+  g.fixed_coef = r.get_double("coef", 0.3, 0.0, 1e6);
+  return make_guided("fixed", ctx, r, g);
+}
+
+std::unique_ptr<Algorithm> make_rl(const AlgorithmContext& ctx, ConfigReader& r) {
+  Guidance g;
+  g.kind = Guidance::Kind::RewardOnly;
+  return make_guided("rl", ctx, r, g);
+}
+
+std::unique_ptr<Algorithm> make_tsl(const AlgorithmContext& ctx, ConfigReader& r) {
+  Guidance g;
+  g.kind = r.get_enum("loss", "rl", {"rl", "supervised"}) == "rl" ? Guidance::Kind::TslRl
+                                                                   : Guidance::Kind::TslSupervised;
+  return make_guided("tsl", ctx, r, g);
+}
+
+}  // namespace
+
+const AlgorithmRegistry& algorithm_registry() {
+  static const AlgorithmRegistry reg = [] {
+    AlgorithmRegistry r("algorithm");
+    r.add("tgrl", make_tgrl);     // Teacher Guided RL (Shenfeld et al. 2023)
+    r.add("rl", make_rl);         // reward only (c = 0)
+    r.add("tsl", make_tsl);       // teacher-student learning (imitation only)
+    r.add("fixed", make_fixed);   // TGRL with a frozen coefficient (ablation)
+    return r;
+  }();
+  return reg;
+}
+
+std::unique_ptr<Algorithm> make_algorithm(const AlgorithmContext& ctx, ConfigReader section) {
+  const std::string name = section.get_string("name", "tgrl");
+  if (!algorithm_registry().contains(name))
+    section.fail("name", "unknown algorithm '" + name + "' (known: " + algorithm_registry().names_joined() + ")");
+  auto algo = algorithm_registry().make(name, ctx, section);
+  section.finish();
+  return algo;
+}
+
+}  // namespace tgrl
+
+namespace tgrl {
+void set_compute_threads(int n) {
+  // libtorch's OpenBLAS keeps its own pool whose idle threads spin in sched_yield; pin it too.
+  using SetThreads = void (*)(int);
+  if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
+  torch::set_num_threads(n);
+  torch::set_num_interop_threads(1);
+}
+}  // namespace tgrl

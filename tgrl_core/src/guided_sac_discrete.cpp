@@ -1,0 +1,379 @@
+#include "guided_sac_discrete.hpp"
+
+#include <sstream>
+
+namespace tgrl {
+
+DiscreteSacConfig DiscreteSacConfig::from(ConfigReader& r) {
+  DiscreteSacConfig c;
+  c.gamma = r.get_double("gamma", c.gamma, 0.0, 1.0);
+  c.tau = r.get_double("tau", c.tau, 0.0, 1.0);
+  c.lr = r.get_double("lr", c.lr, 0.0, 1.0);
+  c.entropy = r.get_double("entropy", c.entropy, 0.0, 100.0);
+  c.epsilon = r.get_double("epsilon", c.epsilon, 0.0, 1.0);
+  c.ce_clip = r.get_double("ce_clip", c.ce_clip, 0.0, 1000.0);
+  c.grad_clip = r.get_double("grad_clip", c.grad_clip, 0.0, 1e9);
+  c.net = NetConfig::from(r.child("net"));
+  return c;
+}
+
+namespace {
+
+class SeqActor : public Actor {
+ public:
+  SeqActor(SeqNet net, int64_t K, double epsilon) : net_(std::move(net)), K_(K), eps_(epsilon) { reset(); }
+  void reset() override {
+    state_ = net_->initial_state();
+    prev_ = torch::zeros({1, K_});
+  }
+  Vec act(const Vec& obs, bool deterministic, std::mt19937_64& rng) override {
+    torch::NoGradGuard ng;
+    std::vector<int64_t> shape{1};
+    auto t = torch::from_blob(const_cast<float*>(obs.data()), {static_cast<int64_t>(obs.size())}, torch::kFloat32);
+    auto logits = net_->step(t.unsqueeze(0), prev_, state_);
+    auto p = torch::softmax(logits, 1).contiguous();
+    const float* pp = p.data_ptr<float>();
+    dist_.assign(pp, pp + K_);
+    int64_t a = 0;
+    if (deterministic) {
+      a = std::max_element(dist_.begin(), dist_.end()) - dist_.begin();
+    } else if (std::uniform_real_distribution<double>(0, 1)(rng) < eps_) {
+      a = std::uniform_int_distribution<int64_t>(0, K_ - 1)(rng);
+    } else {
+      a = std::discrete_distribution<int64_t>(dist_.begin(), dist_.end())(rng);
+    }
+    prev_ = torch::zeros({1, K_});
+    prev_[0][a] = 1.0;
+    return {static_cast<float>(a)};
+  }
+  Vec last_distribution() const override { return dist_; }
+
+ private:
+  SeqNet net_;
+  int64_t K_;
+  double eps_;
+  std::tuple<torch::Tensor, torch::Tensor> state_;
+  torch::Tensor prev_;
+  Vec dist_;
+};
+
+torch::Tensor twin_min(const torch::Tensor& q, int64_t head, int64_t K) {
+  return torch::min(q.narrow(1, head * K, K), q.narrow(1, (head + 1) * K, K));
+}
+
+void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s) {
+  ar.write(key, c10::IValue(s));
+}
+std::string read_string(torch::serialize::InputArchive& ar, const std::string& key) {
+  c10::IValue v;
+  ar.read(key, v);
+  return v.toStringRef();
+}
+
+}  // namespace
+
+GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& ctx, DiscreteSacConfig cfg,
+                                     Guidance g)
+    : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), K_(ctx.action.n), lagrange_(g.lagrange) {
+  if (!ctx.action.discrete()) throw std::invalid_argument(name_ + ": needs a discrete action space");
+  using K = Guidance::Kind;
+  has_aux_ = g_.kind == K::Tgrl;
+  has_imitation_ = g_.kind == K::Tgrl || g_.kind == K::Fixed || g_.kind == K::TslRl;
+  has_reward_critic_ = g_.kind != K::TslRl && g_.kind != K::TslSupervised;
+  torch::manual_seed(ctx.seed);
+  pi_ = SeqNet(ctx.obs, K_, K_, cfg.net);
+  std::vector<torch::Tensor> q_params;
+  if (has_reward_critic_) {
+    const int64_t heads = has_aux_ ? 4 : 2;
+    q_r_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
+    q_r_tgt_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
+    hard_update(*q_r_tgt_, *q_r_);
+    for (auto& p : q_r_->parameters()) q_params.push_back(p);
+  }
+  if (has_imitation_) {
+    q_i_ = SeqNet(ctx.obs, K_, 2 * K_, cfg.net);
+    q_i_tgt_ = SeqNet(ctx.obs, K_, 2 * K_, cfg.net);
+    hard_update(*q_i_tgt_, *q_i_);
+    for (auto& p : q_i_->parameters()) q_params.push_back(p);
+  }
+  if (has_aux_) {
+    pi_aux_ = SeqNet(ctx.obs, K_, K_, cfg.net);
+    opt_aux_ = std::make_unique<torch::optim::Adam>(pi_aux_->parameters(), torch::optim::AdamOptions(cfg.lr));
+  }
+  opt_pi_ = std::make_unique<torch::optim::Adam>(pi_->parameters(), torch::optim::AdamOptions(cfg.lr));
+  if (!q_params.empty()) opt_q_ = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(cfg.lr));
+  if (g_.kind == K::Fixed) lagrange_.freeze(true);
+}
+
+double GuidedSacDiscrete::coef() const {
+  switch (g_.kind) {
+    case Guidance::Kind::Tgrl: return lagrange_.coef();
+    case Guidance::Kind::Fixed: return g_.fixed_coef;
+    case Guidance::Kind::TslRl:
+    case Guidance::Kind::TslSupervised: return 1.0;  // imitation only
+    default: return 0.0;
+  }
+}
+
+std::unique_ptr<Actor> GuidedSacDiscrete::make_actor(PolicyId which) {
+  if (which == PolicyId::Aux) {
+    if (!has_aux_) throw std::logic_error(name_ + " has no auxiliary policy");
+    return std::make_unique<SeqActor>(pi_aux_, K_, cfg_.epsilon);
+  }
+  return std::make_unique<SeqActor>(pi_, K_, cfg_.epsilon);
+}
+
+PackedInput GuidedSacDiscrete::to_input(const SequenceBatch& b) const {
+  const int64_t N = b.num_positions();
+  std::vector<int64_t> shape{N};
+  for (auto s : ctx_.obs.shape) shape.push_back(s);
+  PackedInput in;
+  in.obs = to_tensor(b.obs, shape);
+  auto prev = to_tensor(b.prev_action, {N}).to(torch::kLong);
+  in.prev_action = torch::one_hot(prev, K_).to(torch::kFloat32) * to_tensor(b.has_prev, {N, 1});
+  in.batch_sizes = torch::tensor(b.batch_sizes, torch::kLong);
+  return in;
+}
+
+Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
+  using K = Guidance::Kind;
+  const int64_t N = b.num_positions(), M = b.num_transitions();
+  const PackedInput in = to_input(b);
+  auto cur = torch::tensor(b.cur, torch::kLong), nxt = torch::tensor(b.next, torch::kLong);
+  auto act = to_tensor(b.action, {M}).to(torch::kLong).unsqueeze(1);
+  auto rew = to_tensor(b.reward, {M}), done = to_tensor(b.done, {M});
+  const double beta = cfg_.entropy, gamma = cfg_.gamma;
+  const double c = coef();
+  Stats st;
+
+  // Teacher log-probabilities, clipped (the paper's bounded cross-entropy).
+  auto log_t = torch::log(to_tensor(b.teacher, {N, K_}).clamp_min(1e-30)).clamp(-cfg_.ce_clip, cfg_.ce_clip);
+
+  auto logits = pi_->forward(in);
+  auto logp = torch::log_softmax(logits, 1);
+  auto p = logp.exp();
+
+  if (g_.kind == K::TslSupervised) {  // cross-entropy to the teacher on student-collected data
+    auto t_prob = to_tensor(b.teacher, {N, K_});
+    auto loss = -(t_prob * logp).sum(1).index_select(0, cur).mean();
+    opt_pi_->zero_grad();
+    loss.backward();
+    opt_pi_->step();
+    ++updates_;
+    st.emplace_back("loss_pi", loss.item<double>());
+    return st;
+  }
+
+  torch::Tensor logp_a, p_a;
+  if (has_aux_) {
+    logp_a = torch::log_softmax(pi_aux_->forward(in), 1);
+    p_a = logp_a.exp();
+  }
+
+  // ---- critics
+  torch::Tensor q_r, q_i, y_r;
+  torch::Tensor critic_loss = torch::zeros({});
+  {
+    torch::Tensor pn, logpn;
+    {
+      torch::NoGradGuard ng;
+      pn = p.index_select(0, nxt);
+      logpn = logp.index_select(0, nxt);
+    }
+    const auto not_done = (1.0 - done) * gamma;
+    if (has_reward_critic_) {
+      q_r = q_r_->forward(in);
+      torch::Tensor y_ra;
+      {
+        torch::NoGradGuard ng;
+        auto qt = q_r_tgt_->forward(in).index_select(0, nxt);
+        y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta * logpn)).sum(1);
+        if (has_aux_) {
+          auto pan = p_a.index_select(0, nxt), logpan = logp_a.index_select(0, nxt);
+          y_ra = rew + not_done * (pan * (twin_min(qt, 2, K_) - beta * logpan)).sum(1);
+        }
+      }
+      auto qc = q_r.index_select(0, cur);
+      for (int64_t h = 0; h < (has_aux_ ? 4 : 2); ++h) {
+        auto qh = qc.narrow(1, h * K_, K_).gather(1, act).squeeze(1);
+        critic_loss = critic_loss + torch::mse_loss(qh, h < 2 ? y_r : y_ra);
+      }
+    }
+    if (has_imitation_) {
+      q_i = q_i_->forward(in);
+      torch::Tensor y_i;
+      {
+        torch::NoGradGuard ng;
+        auto qt = q_i_tgt_->forward(in).index_select(0, nxt);
+        y_i = not_done * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
+      }
+      auto qc = q_i.index_select(0, cur);
+      for (int64_t h = 0; h < 2; ++h)
+        critic_loss = critic_loss + torch::mse_loss(qc.narrow(1, h * K_, K_).gather(1, act).squeeze(1), y_i);
+    }
+    opt_q_->zero_grad();
+    critic_loss.backward();
+    if (cfg_.grad_clip > 0) {
+      if (has_reward_critic_) torch::nn::utils::clip_grad_norm_(q_r_->parameters(), cfg_.grad_clip);
+      if (has_imitation_) torch::nn::utils::clip_grad_norm_(q_i_->parameters(), cfg_.grad_clip);
+    }
+    opt_q_->step();
+  }
+
+  // ---- actors (critic values from this update's forward pass, detached)
+  auto p_c = p.index_select(0, cur), logp_c = logp.index_select(0, cur);
+  torch::Tensor q_mix = torch::zeros({M, K_});
+  torch::Tensor qr_main;
+  if (has_reward_critic_) {
+    qr_main = twin_min(q_r.detach().index_select(0, cur), 0, K_);
+    q_mix = q_mix + qr_main;
+  }
+  if (has_imitation_) {
+    auto qi = twin_min(q_i.detach().index_select(0, cur), 0, K_);
+    q_mix = q_mix + c * (log_t.index_select(0, cur) + qi);
+  }
+  auto loss_pi = (p_c * (beta * logp_c - q_mix)).sum(1).mean();
+  opt_pi_->zero_grad();
+  loss_pi.backward();
+  if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(pi_->parameters(), cfg_.grad_clip);
+  opt_pi_->step();
+
+  double loss_aux = 0, diff = 0, ndiff = 0;
+  if (has_aux_) {
+    auto pa_c = p_a.index_select(0, cur), logpa_c = logp_a.index_select(0, cur);
+    auto l = (pa_c * (beta * logpa_c - qr_main)).sum(1).mean();
+    opt_aux_->zero_grad();
+    l.backward();
+    if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(pi_aux_->parameters(), cfg_.grad_clip);
+    opt_aux_->step();
+    loss_aux = l.item<double>();
+
+    if (g_.estimator == Guidance::Estimator::Buffer) {
+      // Proposition 3 on this batch: A_{pi_R} from the pi_R heads, A_pi from the pi heads.
+      auto qa = twin_min(q_r.detach().index_select(0, cur), 2, K_).contiguous();
+      auto qm = qr_main.contiguous();
+      auto pm = p_c.detach().contiguous(), pa = pa_c.detach().contiguous();
+      auto a64 = act.squeeze(1).contiguous();
+      diff = performance_difference(M, K_, b.weight.data(), b.gamma_t.data(), a64.data_ptr<int64_t>(),
+                                    qm.data_ptr<float>(), pm.data_ptr<float>(), qa.data_ptr<float>(),
+                                    pa.data_ptr<float>());
+      const double spread = y_r.std().item<double>();
+      if (g_.lambda_per_update) {
+        ndiff = lagrange_.step(diff, spread);
+      } else {
+        iter_diff_sum_ += diff;
+        iter_spread_sum_ += spread;
+        ++iter_count_;
+      }
+    }
+  }
+
+  // ---- targets
+  if (has_reward_critic_) soft_update(*q_r_tgt_, *q_r_, cfg_.tau);
+  if (has_imitation_) soft_update(*q_i_tgt_, *q_i_, cfg_.tau);
+  ++updates_;
+
+  st.emplace_back("loss_q", critic_loss.item<double>());
+  st.emplace_back("loss_pi", loss_pi.item<double>());
+  st.emplace_back("loss_aux", loss_aux);
+  st.emplace_back("entropy", -(p_c * logp_c).sum(1).mean().item<double>());
+  st.emplace_back("diff", diff);
+  st.emplace_back("diff_norm", ndiff);
+  return st;
+}
+
+void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collected) {
+  if (g_.kind != Guidance::Kind::Tgrl) return;
+  if (g_.estimator == Guidance::Estimator::MonteCarlo) {
+    // Fresh rollouts of both policies: the episodes just collected (half pi, half pi_R).
+    double sm = 0, sa = 0, s2 = 0, s1 = 0;
+    int nm = 0, na = 0;
+    for (const Episode* e : collected) {
+      const double r = e->total_return();
+      (e->policy == PolicyId::Aux ? (sa += r, ++na) : (sm += r, ++nm));
+      s1 += r;
+      s2 += r * r;
+    }
+    if (nm == 0 || na == 0) return;
+    const double n = nm + na, mean = s1 / n;
+    lagrange_.step(sm / nm - sa / na, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
+  } else if (!g_.lambda_per_update && iter_count_ > 0) {
+    lagrange_.step(iter_diff_sum_ / iter_count_, iter_spread_sum_ / iter_count_);
+    iter_diff_sum_ = iter_spread_sum_ = 0;
+    iter_count_ = 0;
+  }
+}
+
+std::string GuidedSacDiscrete::save_state() const {
+  torch::serialize::OutputArchive ar;
+  auto put_module = [&](const char* key, const SeqNet& m) {
+    if (!m) return;
+    torch::serialize::OutputArchive sub;
+    m->save(sub);
+    ar.write(key, sub);
+  };
+  auto put_opt = [&](const char* key, const std::unique_ptr<torch::optim::Adam>& o) {
+    if (!o) return;
+    torch::serialize::OutputArchive sub;
+    o->save(sub);
+    ar.write(key, sub);
+  };
+  put_module("pi", pi_);
+  put_module("pi_aux", pi_aux_);
+  put_module("q_r", q_r_);
+  put_module("q_r_tgt", q_r_tgt_);
+  put_module("q_i", q_i_);
+  put_module("q_i_tgt", q_i_tgt_);
+  put_opt("opt_pi", opt_pi_);
+  put_opt("opt_aux", opt_aux_);
+  put_opt("opt_q", opt_q_);
+  std::ostringstream misc;
+  misc.precision(17);
+  misc << updates_ << ' ' << iter_diff_sum_ << ' ' << iter_spread_sum_ << ' ' << iter_count_;
+  write_string(ar, "lagrange", lagrange_.serialize());
+  write_string(ar, "misc", misc.str());
+  write_string(ar, "name", name_);
+  std::ostringstream os;
+  ar.save_to(os);
+  return os.str();
+}
+
+void GuidedSacDiscrete::load_state(const std::string& bytes) {
+  torch::serialize::InputArchive ar;
+  std::istringstream is(bytes);
+  ar.load_from(is);
+  if (read_string(ar, "name") != name_)
+    throw std::runtime_error("checkpoint holds algorithm '" + read_string(ar, "name") + "', config says '" + name_ + "'");
+  auto get_module = [&](const char* key, SeqNet& m) {
+    if (!m) return;
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    m->load(sub);
+  };
+  auto get_opt = [&](const char* key, std::unique_ptr<torch::optim::Adam>& o) {
+    if (!o) return;
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    o->load(sub);
+  };
+  get_module("pi", pi_);
+  get_module("pi_aux", pi_aux_);
+  get_module("q_r", q_r_);
+  get_module("q_r_tgt", q_r_tgt_);
+  get_module("q_i", q_i_);
+  get_module("q_i_tgt", q_i_tgt_);
+  get_opt("opt_pi", opt_pi_);
+  get_opt("opt_aux", opt_aux_);
+  get_opt("opt_q", opt_q_);
+  lagrange_.deserialize(read_string(ar, "lagrange"));
+  std::istringstream misc(read_string(ar, "misc"));
+  misc >> updates_ >> iter_diff_sum_ >> iter_spread_sum_ >> iter_count_;
+}
+
+void GuidedSacDiscrete::save_policy(const std::string& path) const {
+  torch::serialize::OutputArchive ar;
+  pi_->save(ar);
+  ar.save_to(path);
+}
+
+}  // namespace tgrl

@@ -1,0 +1,62 @@
+// Networks (private header: includes torch). The paper's recurrent actor/critic:
+//   x_t = [fc_a(a_{t-1}), enc(o_t)] -> LSTM -> [h_t, enc_cur(o_t)] -> MLP -> output
+// enc is an FC embedding for vectors or a small CNN (8-16-32 channels, kernel 2, stride 2) for
+// images; a feed-forward variant drops the LSTM and the action input.
+#pragma once
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "tgrl_core/config.hpp"
+#include "tgrl_core/types.hpp"
+
+namespace tgrl {
+
+struct NetConfig {
+  bool recurrent = true;
+  int64_t lstm = 128;
+  int64_t obs_embed = 16;
+  int64_t action_embed = 16;
+  std::vector<int64_t> mlp{128, 128};
+  static NetConfig from(ConfigReader r);
+};
+
+/// Packed inputs of a SequenceBatch as tensors (built once per update, shared by all networks).
+struct PackedInput {
+  torch::Tensor obs;          // [N, obs shape...]
+  torch::Tensor prev_action;  // [N, action input size] (one-hot for discrete)
+  torch::Tensor batch_sizes;  // [T] int64, non-increasing
+};
+
+class SeqNetImpl : public torch::nn::Module {
+ public:
+  SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg);
+  /// Whole packed batch -> [N, out], zero initial state, no compute on padding.
+  torch::Tensor forward(const PackedInput& in);
+  /// One step for acting: obs [1, ...], prev_action [1, A]; `state` is updated in place.
+  torch::Tensor step(const torch::Tensor& obs, const torch::Tensor& prev_action,
+                     std::tuple<torch::Tensor, torch::Tensor>& state);
+  std::tuple<torch::Tensor, torch::Tensor> initial_state() const;
+
+ private:
+  torch::Tensor encode_conv(const torch::Tensor& obs);
+  torch::Tensor packed_lstm(const torch::Tensor& x, const torch::Tensor& batch_sizes);
+  torch::Tensor head(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
+  bool image_, recurrent_;
+  int64_t lstm_size_;
+  torch::nn::Sequential conv_{nullptr};
+  torch::nn::Linear obs_fc_{nullptr}, cur_fc_{nullptr}, act_fc_{nullptr};
+  torch::nn::LSTM lstm_{nullptr};
+  torch::nn::Sequential mlp_{nullptr};
+};
+TORCH_MODULE(SeqNet);
+
+/// Polyak averaging: target <- (1 - tau) target + tau source.
+void soft_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+void hard_update(torch::nn::Module& target, const torch::nn::Module& source);
+
+/// Tensor view of a float vector (copied, so the source may go away).
+torch::Tensor to_tensor(const Vec& v, std::vector<int64_t> shape);
+
+}  // namespace tgrl

@@ -1,0 +1,303 @@
+#include "tgrl_core/trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "tgrl_core/checkpoint.hpp"
+
+namespace tgrl {
+
+namespace fs = std::filesystem;
+
+TrainConfig TrainConfig::from(ConfigReader r) {
+  TrainConfig c;
+  c.env_steps = r.get_int("env_steps", c.env_steps, 1, int64_t(1) << 40);
+  c.episodes_per_iter = r.get_int("episodes_per_iter", c.episodes_per_iter, 1, 1 << 20);
+  c.updates_per_iter = r.get_int("updates_per_iter", c.updates_per_iter, 0, 1 << 24);
+  c.batch = r.get_int("batch", c.batch, 1, 1 << 16);
+  c.start_episodes = r.get_int("start_episodes", c.start_episodes, 1, 1 << 24);
+  c.eval_every = r.get_int("eval_every", c.eval_every, 1, 1 << 24);
+  c.eval_episodes = r.get_int("eval_episodes", c.eval_episodes, 1, 1 << 20);
+  c.final_eval_episodes = r.get_int("final_eval_episodes", c.final_eval_episodes, 1, 1 << 20);
+  c.checkpoint_every = r.get_int("checkpoint_every", c.checkpoint_every, 0, 1 << 24);
+  c.checkpoint_buffer = r.get_bool("checkpoint_buffer", c.checkpoint_buffer);
+  c.target_success = r.get_double("target_success", c.target_success, 0.0, 1.0);
+  c.stop_at_target = r.get_bool("stop_at_target", c.stop_at_target);
+  c.replay.capacity_steps = r.get_int("buffer_steps", c.replay.capacity_steps, 1, int64_t(1) << 40);
+  c.replay.window = r.get_int("window", c.replay.window, 0, 1 << 20);
+  r.finish();
+  return c;
+}
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
+constexpr uint64_t kEvalSeedBase = 1000000007ULL;   // the same evaluation episodes for every run
+constexpr uint64_t kFinalSeedBase = 2000000011ULL;
+}  // namespace
+
+Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, bool deterministic,
+                    std::mt19937_64& rng, PolicyId who, double* agreement) {
+  const int64_t dist = env.action_spec().dist_size();
+  Episode ep;
+  ep.policy = who;
+  Observation o = env.reset(seed);
+  if (teacher) teacher->reset(seed ^ 0x9E3779B97F4A7C15ULL);
+  actor.reset();
+  auto label = [&](const Observation& ob) {
+    Vec d = teacher ? teacher->act(ob.teacher).flat() : Vec(dist, 1.0f / static_cast<float>(dist));
+    ep.teacher.insert(ep.teacher.end(), d.begin(), d.end());
+    return d;
+  };
+  int64_t agree = 0;
+  for (;;) {
+    ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
+    Vec d = label(o);
+    Vec a = actor.act(o.student, deterministic, rng);
+    if (agreement && env.action_spec().discrete()) agree += (argmax(actor.last_distribution()) == argmax(d));
+    StepResult r = env.step(a);
+    ep.actions.insert(ep.actions.end(), a.begin(), a.end());
+    ep.rewards.push_back(static_cast<float>(r.reward));
+    o = std::move(r.obs);
+    if (r.terminated || r.truncated) {
+      ep.terminated = r.terminated;
+      ep.truncated = r.truncated && !r.terminated;
+      ep.success = r.success;
+      ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
+      label(o);
+      break;
+    }
+  }
+  if (agreement) *agreement = static_cast<double>(agree) / static_cast<double>(ep.length());
+  return ep;
+}
+
+Trainer::Trainer(TrainConfig cfg, std::unique_ptr<Env> env, std::unique_ptr<Env> eval_env,
+                 std::unique_ptr<Teacher> teacher, std::unique_ptr<Algorithm> algo, std::string out_dir,
+                 uint64_t seed)
+    : cfg_(cfg), env_(std::move(env)), eval_env_(std::move(eval_env)), teacher_(std::move(teacher)),
+      algo_(std::move(algo)),
+      buffer_(env_->student_obs_spec().size(), env_->action_spec().stored_size(), env_->action_spec().dist_size(),
+              cfg.replay),
+      out_dir_(std::move(out_dir)), rng_(seed), start_time_(now_s()) {
+  if (algo_->needs_teacher() && !teacher_)
+    throw std::invalid_argument("algorithm '" + algo_->name() + "' needs a teacher");
+  actor_main_ = algo_->make_actor(PolicyId::Main);
+  if (algo_->collects_with_aux()) actor_aux_ = algo_->make_actor(PolicyId::Aux);
+  log = [](const std::string& s) { std::cout << s << std::endl; };
+  if (!out_dir_.empty()) fs::create_directories(out_dir_);
+}
+
+double Trainer::wall() const { return wall_offset_ + (now_s() - start_time_); }
+
+bool Trainer::iterate() {
+  if (env_steps_ >= cfg_.env_steps) return false;
+  // 1. Collect: alternate pi / pi_R by global episode count (half and half into one buffer).
+  std::vector<Episode> fresh;
+  for (int64_t i = 0; i < cfg_.episodes_per_iter && env_steps_ < cfg_.env_steps; ++i) {
+    const bool aux = actor_aux_ && (episodes_ % 2 == 1);
+    const uint64_t seed = rng_();
+    Episode ep = run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
+                             aux ? PolicyId::Aux : PolicyId::Main);
+    env_steps_ += ep.length();
+    ++episodes_;
+    fresh.push_back(std::move(ep));
+  }
+  double succ = 0, ret = 0;
+  int nmain = 0;
+  for (auto& e : fresh)
+    if (e.policy == PolicyId::Main) succ += e.success, ret += e.total_return(), ++nmain;
+  if (nmain) recent_success_ = succ / nmain, recent_return_ = ret / nmain;
+  for (auto& e : fresh) buffer_.add(e);
+  std::vector<const Episode*> ptrs;
+  for (auto& e : fresh) ptrs.push_back(&e);
+
+  // 2. Update.
+  if (buffer_.num_episodes() >= cfg_.start_episodes) {
+    const double t0 = now_s();
+    for (int64_t u = 0; u < cfg_.updates_per_iter; ++u) {
+      SequenceBatch b = buffer_.sample(cfg_.batch, algo_->gamma(), rng_);
+      last_stats_ = algo_->update(b);
+      ++updates_;
+    }
+    update_seconds_ += now_s() - t0;
+  }
+  // 3. Dual step (per-iteration estimators) and bookkeeping.
+  algo_->end_iteration(ptrs);
+  ++iterations_;
+  const bool last = env_steps_ >= cfg_.env_steps;
+  if (iterations_ % cfg_.eval_every == 0 || last) {
+    EvalResult ev = evaluate(cfg_.eval_episodes, kEvalSeedBase);
+    write_metrics_row(ev);
+    if (steps_to_target_ < 0 && ev.success_rate >= cfg_.target_success) {
+      steps_to_target_ = env_steps_;
+      wall_to_target_ = wall();
+      if (cfg_.stop_at_target) cfg_.env_steps = env_steps_;
+    }
+  }
+  if (!out_dir_.empty() && cfg_.checkpoint_every > 0 && iterations_ % cfg_.checkpoint_every == 0)
+    save_checkpoint(checkpoint_path());
+  return env_steps_ < cfg_.env_steps;
+}
+
+EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
+  auto actor = algo_->make_actor(PolicyId::Main);
+  std::mt19937_64 eval_rng(seed_base);  // deterministic actions use no randomness; keep training RNG untouched
+  EvalResult r;
+  std::map<std::string, double> info;
+  std::vector<std::string> order;
+  for (int64_t i = 0; i < episodes; ++i) {
+    double agree = 0;
+    Episode ep = run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true,
+                             eval_rng, PolicyId::Main, &agree);
+    r.success_rate += ep.success;
+    r.mean_return += ep.total_return();
+    r.mean_length += static_cast<double>(ep.length());
+    r.agreement += agree;
+    for (auto& kv : eval_env_->episode_info()) {
+      if (!info.count(kv.first)) order.push_back(kv.first);
+      info[kv.first] += kv.second;
+    }
+  }
+  const double n = static_cast<double>(episodes);
+  r.episodes = episodes;
+  r.success_rate /= n;
+  r.mean_return /= n;
+  r.mean_length /= n;
+  r.agreement /= n;
+  for (auto& k : order) r.info.emplace_back(k, info[k] / n);
+  return r;
+}
+
+void Trainer::write_metrics_row(const EvalResult& ev) {
+  auto stat = [&](const std::string& k) {
+    for (auto& kv : last_stats_)
+      if (kv.first == k) return kv.second;
+    return std::nan("");
+  };
+  const double w = wall();
+  if (metrics_csv_.empty())
+    metrics_csv_ =
+        "env_steps,episodes,iteration,updates,wall_s,eval_success,eval_return,eval_length,train_success,"
+        "train_return,coef,lambda,loss_q,loss_pi,diff_norm,agreement,updates_per_s\n";
+  std::ostringstream os;
+  os << std::setprecision(6) << env_steps_ << ',' << episodes_ << ',' << iterations_ << ',' << updates_ << ','
+     << w << ',' << ev.success_rate << ',' << ev.mean_return << ',' << ev.mean_length << ',' << recent_success_
+     << ',' << recent_return_ << ',' << algo_->coef() << ',' << algo_->lambda() << ',' << stat("loss_q") << ','
+     << stat("loss_pi") << ',' << stat("diff_norm") << ',' << ev.agreement << ','
+     << (update_seconds_ > 0 ? static_cast<double>(updates_) / update_seconds_ : 0.0) << '\n';
+  metrics_csv_ += os.str();
+  if (!out_dir_.empty()) write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
+  // Progress line.
+  const double frac = static_cast<double>(env_steps_) / static_cast<double>(cfg_.env_steps);
+  const double eta = frac > 0 ? w * (1 - frac) / frac : 0;
+  std::ostringstream pl;
+  pl << std::fixed << std::setprecision(3) << "[" << algo_->name() << "] steps " << env_steps_ << "/"
+     << cfg_.env_steps << " ep " << episodes_ << " success " << ev.success_rate << " return "
+     << std::setprecision(1) << ev.mean_return << std::setprecision(3) << " train_success " << recent_success_
+     << " c " << algo_->coef() << " lambda " << algo_->lambda() << " upd/s " << std::setprecision(1)
+     << (update_seconds_ > 0 ? static_cast<double>(updates_) / update_seconds_ : 0.0) << " wall "
+     << std::setprecision(0) << w << "s ETA " << eta << "s";
+  if (log) log(pl.str());
+}
+
+void Trainer::write_final(const EvalResult& ev) {
+  std::ostringstream js;
+  js << std::setprecision(8) << "{\n"
+     << "  \"algorithm\": \"" << algo_->name() << "\",\n"
+     << "  \"env\": \"" << env_->name() << "\",\n"
+     << "  \"success_rate\": " << ev.success_rate << ",\n"
+     << "  \"mean_return\": " << ev.mean_return << ",\n"
+     << "  \"mean_length\": " << ev.mean_length << ",\n"
+     << "  \"episodes\": " << ev.episodes << ",\n"
+     << "  \"teacher_agreement\": " << ev.agreement << ",\n";
+  for (auto& kv : ev.info) js << "  \"" << kv.first << "\": " << kv.second << ",\n";
+  js << "  \"env_steps\": " << env_steps_ << ",\n"
+     << "  \"training_episodes\": " << episodes_ << ",\n"
+     << "  \"updates\": " << updates_ << ",\n"
+     << "  \"coef\": " << algo_->coef() << ",\n"
+     << "  \"lambda\": " << algo_->lambda() << ",\n"
+     << "  \"env_steps_to_target\": " << steps_to_target_ << ",\n"
+     << "  \"wall_s_to_target\": " << wall_to_target_ << ",\n"
+     << "  \"target_success\": " << cfg_.target_success << ",\n"
+     << "  \"wall_s\": " << wall() << "\n}\n";
+  write_file_atomic(out_dir_ + "/final_eval.json", js.str());
+}
+
+void Trainer::run() {
+  while (iterate()) {
+  }
+  EvalResult ev = evaluate(cfg_.final_eval_episodes, kFinalSeedBase);
+  if (log) {
+    std::ostringstream os;
+    os << "[" << algo_->name() << "] final: success " << ev.success_rate << " over " << ev.episodes
+       << " episodes, return " << ev.mean_return << ", env steps " << env_steps_ << ", wall " << wall() << " s";
+    log(os.str());
+  }
+  if (!out_dir_.empty()) {
+    save_checkpoint(checkpoint_path());
+    algo_->save_policy(out_dir_ + "/policy.pt");
+    write_final(ev);
+  }
+}
+
+void Trainer::save_checkpoint(const std::string& path) const {
+  std::ostringstream st;
+  st.precision(17);
+  st << env_steps_ << ' ' << episodes_ << ' ' << iterations_ << ' ' << updates_ << ' ' << steps_to_target_ << ' '
+     << wall_to_target_ << ' ' << wall() << ' ' << update_seconds_ << ' ' << recent_success_ << ' '
+     << recent_return_ << ' ' << cfg_.env_steps << '\n'
+     << rng_;
+  std::vector<std::pair<std::string, std::string>> sections{
+      {"trainer", st.str()}, {"algorithm", algo_->save_state()}, {"metrics", metrics_csv_}};
+  if (cfg_.checkpoint_buffer) {
+    std::ostringstream bs;
+    buffer_.save(bs);
+    sections.emplace_back("buffer", bs.str());
+  }
+  write_checkpoint(path, sections);
+}
+
+void Trainer::load_checkpoint(const std::string& path) {
+  auto sections = read_checkpoint(path);
+  auto get = [&](const std::string& k) -> const std::string& {
+    for (auto& kv : sections)
+      if (kv.first == k) return kv.second;
+    throw std::runtime_error(path + ": checkpoint has no '" + k + "' section");
+  };
+  std::istringstream st(get("trainer"));
+  double wall_saved = 0;
+  int64_t budget_saved = 0;
+  if (!(st >> env_steps_ >> episodes_ >> iterations_ >> updates_ >> steps_to_target_ >> wall_to_target_ >>
+        wall_saved >> update_seconds_ >> recent_success_ >> recent_return_ >> budget_saved >> rng_))
+    throw std::runtime_error(path + ": corrupt trainer section");
+  (void)budget_saved;
+  wall_offset_ = wall_saved;
+  start_time_ = now_s();
+  algo_->load_state(get("algorithm"));
+  metrics_csv_ = get("metrics");
+  bool has_buffer = false;
+  for (auto& kv : sections)
+    if (kv.first == "buffer") {
+      std::istringstream bs(kv.second);
+      buffer_.load(bs);
+      has_buffer = true;
+    }
+  if (!has_buffer && log) log("warning: checkpoint has no replay buffer; resuming with an empty one (not exact)");
+  if (!out_dir_.empty()) write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
+  // Fresh actors: their recurrent state is per episode and episodes start at iteration boundaries.
+  actor_main_ = algo_->make_actor(PolicyId::Main);
+  if (algo_->collects_with_aux()) actor_aux_ = algo_->make_actor(PolicyId::Aux);
+}
+
+}  // namespace tgrl

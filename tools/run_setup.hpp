@@ -1,0 +1,26 @@
+// Builds a training run from one validated YAML tree: the top-level keys are
+//   seed, threads, env: {...}, teacher: {...}, algo: {...}, train: {...}
+// Shared by tgrl_train and the ROS learner node (same validation for files, overrides, rosparams).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tgrl_core/trainer.hpp"
+
+namespace tgrl {
+
+struct RunSetup {
+  uint64_t seed = 0;
+  int threads = 1;
+  std::unique_ptr<Trainer> trainer;
+};
+
+/// `source` names the file for error messages. Throws ConfigError on any invalid key.
+RunSetup build_run(YAML::Node root, const std::string& source, const std::string& out_dir);
+
+/// Loads `path`, applies `overrides` ("a.b=v"), and builds the run.
+RunSetup build_run_from_file(const std::string& path, const std::vector<std::string>& overrides,
+                             const std::string& out_dir, const uint64_t* seed_override);
+
+}  // namespace tgrl
