@@ -4,3 +4,11 @@ find_package(GTest REQUIRED)
 add_executable(test_envs test_tiger_door.cpp)
 target_link_libraries(test_envs tgrl_envs GTest::gtest_main)
 add_test(NAME test_envs COMMAND test_envs)
+
+add_executable(test_core test_core.cpp)
+target_link_libraries(test_core tgrl_run GTest::gtest_main)
+target_compile_definitions(test_core PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_core COMMAND test_core)
+
+# tgrl_core/ and tgrl_envs/ must stay ROS-free (no ROS, message, tf or bag headers).
+add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_ros_includes.sh ${PROJECT_SOURCE_DIR})

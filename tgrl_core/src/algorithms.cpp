@@ -81,6 +81,10 @@ void set_compute_threads(int n) {
   using SetThreads = void (*)(int);
   if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
   torch::set_num_threads(n);
-  torch::set_num_interop_threads(1);
+  static const bool interop_once = [] {  // may be set only once per process
+    torch::set_num_interop_threads(1);
+    return true;
+  }();
+  (void)interop_once;
 }
 }  // namespace tgrl

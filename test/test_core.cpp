@@ -1,0 +1,448 @@
+// tgrl_core tests: dual update, Proposition 3 estimator, replay packing, configs, checkpoints,
+// and a seeded smoke training.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "run_setup.hpp"
+#include "tgrl_core/algorithm.hpp"
+#include "tgrl_core/checkpoint.hpp"
+#include "tgrl_core/config.hpp"
+#include "tgrl_core/lagrange.hpp"
+#include "tgrl_core/replay_buffer.hpp"
+
+using namespace tgrl;
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------- Lagrange multiplier
+TEST(Lagrange, MainBetterLowersLambdaRaisesCoef) {
+  LagrangeMultiplier l({3.0, 9.0, 0.1, 0.0});
+  const double c0 = l.coef();
+  EXPECT_NEAR(c0, 0.3, 1e-12);
+  l.step(+5.0, 1.0);  // J_R(pi) > J_R(pi_R)
+  EXPECT_LT(l.lambda(), 9.0);
+  EXPECT_GT(l.coef(), c0);
+}
+
+TEST(Lagrange, AuxBetterRaisesLambdaLowersCoef) {
+  LagrangeMultiplier l({3.0, 9.0, 0.1, 0.0});
+  l.step(-5.0, 1.0);
+  EXPECT_GT(l.lambda(), 9.0);
+  EXPECT_LT(l.coef(), 0.3);
+}
+
+TEST(Lagrange, NeverBelowZeroAndCoefBoundedByAlpha) {
+  LagrangeMultiplier l({3.0, 0.5, 1.0, 0.0});
+  for (int i = 0; i < 100; ++i) l.step(+10.0, 1.0);
+  EXPECT_EQ(l.lambda(), 0.0);
+  EXPECT_DOUBLE_EQ(l.coef(), 3.0);
+}
+
+TEST(Lagrange, NormalizationIsScaleFree) {
+  // The same learning signal with rewards x1 and x100: D and the spread scale together.
+  LagrangeMultiplier a({3.0, 9.0, 3e-3, 0.99}), b({3.0, 9.0, 3e-3, 0.99});
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.3, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const double d = n(rng), s = 2.0 + std::abs(n(rng));
+    a.step(d, s);
+    b.step(100.0 * d, 100.0 * s);
+  }
+  EXPECT_NEAR(a.lambda(), b.lambda(), 1e-9);
+  EXPECT_NE(a.lambda(), 9.0);
+}
+
+TEST(Lagrange, NonFiniteStepIsIgnored) {
+  LagrangeMultiplier l;
+  l.step(std::nan(""), 1.0);
+  l.step(1.0, INFINITY);
+  EXPECT_EQ(l.lambda(), 9.0);
+}
+
+TEST(Lagrange, SerializeRoundTrip) {
+  LagrangeMultiplier a({3.0, 9.0, 0.01, 0.9});
+  for (int i = 0; i < 7; ++i) a.step(0.1 * i - 0.2, 1.0 + i);
+  LagrangeMultiplier b({3.0, 9.0, 0.01, 0.9});
+  b.deserialize(a.serialize());
+  a.step(0.3, 2.0);
+  b.step(0.3, 2.0);
+  EXPECT_EQ(a.lambda(), b.lambda());
+}
+
+// ---------------------------------------------------------------- Proposition 3
+// A small episodic tabular MDP: 4 states, 2 actions, random transitions, terminal state 3,
+// horizon H. Q^pi and Q^piR are computed exactly (time-dependent, finite horizon), the
+// behaviour distribution rho(s,a,t) exactly by forward propagation.
+namespace {
+struct Mdp {
+  static constexpr int S = 4, A = 2, H = 12;
+  double P[S][A][S];
+  double R[S][A];
+  double p0[S] = {1, 0, 0, 0};
+};
+using Policy = std::vector<std::array<double, 2>>;  // per state
+// Q[t][s][a] for a finite horizon
+std::vector<std::array<std::array<double, 2>, 4>> q_values(const Mdp& m, const Policy& pi, double g) {
+  std::vector<std::array<std::array<double, 2>, 4>> Q(Mdp::H + 1);
+  for (auto& qs : Q)
+    for (auto& q : qs) q = {0, 0};
+  for (int t = Mdp::H - 1; t >= 0; --t)
+    for (int s = 0; s < 3; ++s)
+      for (int a = 0; a < 2; ++a) {
+        double v = m.R[s][a];
+        for (int s2 = 0; s2 < 3; ++s2) {
+          double vn = pi[s2][0] * Q[t + 1][s2][0] + pi[s2][1] * Q[t + 1][s2][1];
+          v += g * m.P[s][a][s2] * vn;
+        }
+        Q[t][s][a] = v;
+      }
+  return Q;
+}
+double value(const Mdp& m, const Policy& pi, double g) {
+  auto Q = q_values(m, pi, g);
+  double j = 0;
+  for (int s = 0; s < 4; ++s) j += m.p0[s] * (pi[s][0] * Q[0][s][0] + pi[s][1] * Q[0][s][1]);
+  return j;
+}
+}  // namespace
+
+TEST(PerformanceDifference, MatchesExactValueOnTabularMdp) {
+  Mdp m;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int s = 0; s < 4; ++s)
+    for (int a = 0; a < 2; ++a) {
+      double tot = 0;
+      for (int s2 = 0; s2 < 4; ++s2) tot += (m.P[s][a][s2] = u(rng) + (s2 == 3 ? 0.3 : 0));
+      for (int s2 = 0; s2 < 4; ++s2) m.P[s][a][s2] /= tot;
+      m.R[s][a] = 4 * u(rng) - 2;
+    }
+  const double g = 0.9;
+  Policy pi{{0.8, 0.2}, {0.3, 0.7}, {0.6, 0.4}, {0.5, 0.5}};
+  Policy pr{{0.2, 0.8}, {0.9, 0.1}, {0.5, 0.5}, {0.5, 0.5}};
+  Policy beh{{0.5, 0.5}, {0.6, 0.4}, {0.3, 0.7}, {0.5, 0.5}};
+  const double exact = value(m, pi, g) - value(m, pr, g);
+  auto Qpi = q_values(m, pi, g), Qpr = q_values(m, pr, g);
+  // Every (s, a, t) tuple weighted by its probability under the behaviour policy: the
+  // expectation of the replay estimator with weight = 1 per episode.
+  std::vector<float> w, gt, qm, pm, qa, pa;
+  std::vector<int64_t> act;
+  std::array<double, 4> d{1, 0, 0, 0};
+  for (int t = 0; t < Mdp::H; ++t) {
+    std::array<double, 4> nd{0, 0, 0, 0};
+    for (int s = 0; s < 3; ++s)
+      for (int a = 0; a < 2; ++a) {
+        const double pr_sa = d[s] * beh[s][a];
+        if (pr_sa <= 0) continue;
+        w.push_back(static_cast<float>(pr_sa));
+        gt.push_back(static_cast<float>(std::pow(g, t)));
+        act.push_back(a);
+        for (int k = 0; k < 2; ++k) {
+          qm.push_back(static_cast<float>(Qpi[t][s][k]));
+          qa.push_back(static_cast<float>(Qpr[t][s][k]));
+          pm.push_back(static_cast<float>(pi[s][k]));
+          pa.push_back(static_cast<float>(pr[s][k]));
+        }
+        for (int s2 = 0; s2 < 4; ++s2) nd[s2] += pr_sa * m.P[s][a][s2];
+      }
+    d = nd;
+  }
+  const double est = performance_difference(static_cast<int64_t>(w.size()), 2, w.data(), gt.data(), act.data(),
+                                            qm.data(), pm.data(), qa.data(), pa.data());
+  ASSERT_GT(std::abs(exact), 0.05);  // a non-trivial difference
+  EXPECT_NEAR(est, exact, 1e-4 * std::max(1.0, std::abs(exact)));  // float rounding only
+
+  // Monte-Carlo version: uniform sampling of behaviour episodes, weight 1/B per step.
+  const int B = 20000;
+  w.clear(), gt.clear(), qm.clear(), pm.clear(), qa.clear(), pa.clear(), act.clear();
+  for (int e = 0; e < B; ++e) {
+    int s = 0;
+    for (int t = 0; t < Mdp::H && s != 3; ++t) {
+      const int a = u(rng) < beh[s][0] ? 0 : 1;
+      w.push_back(1.0f / B);
+      gt.push_back(static_cast<float>(std::pow(g, t)));
+      act.push_back(a);
+      for (int k = 0; k < 2; ++k) {
+        qm.push_back(static_cast<float>(Qpi[t][s][k]));
+        qa.push_back(static_cast<float>(Qpr[t][s][k]));
+        pm.push_back(static_cast<float>(pi[s][k]));
+        pa.push_back(static_cast<float>(pr[s][k]));
+      }
+      double x = u(rng), acc = 0;
+      int s2 = 0;
+      for (; s2 < 3; ++s2)
+        if ((acc += m.P[s][a][s2]) > x) break;
+      s = s2;
+    }
+  }
+  const double mc = performance_difference(static_cast<int64_t>(w.size()), 2, w.data(), gt.data(), act.data(),
+                                           qm.data(), pm.data(), qa.data(), pa.data());
+  EXPECT_NEAR(mc, exact, 0.05 * std::abs(exact) + 0.02);  // sampling tolerance (20k episodes)
+}
+
+// ---------------------------------------------------------------- replay buffer
+namespace {
+Episode make_episode(int64_t L, float tag, bool terminated, int64_t obs = 2, int64_t K = 3) {
+  Episode e;
+  for (int64_t t = 0; t <= L; ++t) {
+    for (int64_t i = 0; i < obs; ++i) e.obs.push_back(tag * 1000 + static_cast<float>(t));
+    for (int64_t k = 0; k < K; ++k) e.teacher.push_back(k == t % K ? 1.f : 0.f);
+    if (t < L) {
+      e.actions.push_back(static_cast<float>(t % K));
+      e.rewards.push_back(tag + static_cast<float>(t));
+    }
+  }
+  e.terminated = terminated;
+  e.truncated = !terminated;
+  return e;
+}
+}  // namespace
+
+TEST(ReplayBuffer, PacksLongestFirstWithoutPadding) {
+  ReplayBuffer buf(2, 1, 3, {});
+  buf.add(make_episode(2, 1, true));
+  buf.add(make_episode(4, 2, false));
+  SequenceBatch b = buf.pack({{0, 0, 2}, {1, 0, 4}}, 0.5, 0.5);
+  // positions: 3 + 5 = 8, transitions 2 + 4 = 6: nothing padded
+  EXPECT_EQ(b.num_positions(), 8);
+  EXPECT_EQ(b.num_transitions(), 6);
+  EXPECT_EQ(b.batch_sizes, (std::vector<int64_t>{2, 2, 2, 1, 1}));
+  // packed time-major, the longer episode (tag 2) first at each step
+  EXPECT_EQ(b.obs[0], 2000.f);
+  EXPECT_EQ(b.obs[2], 1000.f);
+  EXPECT_EQ(b.obs[2 * 2], 2001.f);  // step 1 of the longer episode
+  EXPECT_EQ(b.obs[4 * 2], 2002.f);
+  // next of each transition is the same episode one step later
+  for (int64_t i = 0; i < b.num_transitions(); ++i) EXPECT_EQ(b.obs[b.next[i] * 2], b.obs[b.cur[i] * 2] + 1);
+  // done only on the terminated episode's last step; gamma^t; prev actions zero at t = 0
+  double dones = 0;
+  for (int64_t i = 0; i < b.num_transitions(); ++i) {
+    dones += b.done[i];
+    const float t = b.obs[b.cur[i] * 2] - (b.obs[b.cur[i] * 2] >= 2000 ? 2000 : 1000);
+    EXPECT_FLOAT_EQ(b.gamma_t[i], std::pow(0.5f, t));
+    if (b.done[i] == 1.f) EXPECT_EQ(b.obs[b.cur[i] * 2], 1001.f);
+  }
+  EXPECT_EQ(dones, 1);
+  EXPECT_EQ(b.has_prev[0], 0.f);
+  EXPECT_EQ(b.has_prev[1], 0.f);
+  EXPECT_EQ(b.has_prev[2], 1.f);
+}
+
+TEST(ReplayBuffer, WindowsKeepPreviousActionAndTrueTimestep) {
+  ReplayBuffer buf(2, 1, 3, {1000, 3});
+  buf.add(make_episode(10, 1, true));
+  std::mt19937_64 rng(1);
+  for (int r = 0; r < 20; ++r) {
+    SequenceBatch b = buf.sample(4, 0.9, rng);
+    for (int64_t i = 0; i < b.num_transitions(); ++i) {
+      const float t = b.obs[b.cur[i] * 2] - 1000;
+      EXPECT_NEAR(b.gamma_t[i], std::pow(0.9, t), 1e-5);
+      if (t > 0) {
+        EXPECT_EQ(b.has_prev[b.cur[i]], 1.f);
+        EXPECT_EQ(b.prev_action[b.cur[i]], static_cast<float>((static_cast<int>(t) - 1) % 3));
+      }
+    }
+    for (int64_t k = 0; k < static_cast<int64_t>(b.batch_sizes.size()); ++k) EXPECT_LE(k, 3);
+  }
+}
+
+TEST(ReplayBuffer, RefusesMalformedEpisodesAndEvictsOldest) {
+  ReplayBuffer buf(2, 1, 3, {10, 0});
+  Episode bad = make_episode(3, 1, true);
+  bad.obs.pop_back();
+  EXPECT_THROW(buf.add(bad), InvalidInput);
+  Episode nan = make_episode(3, 1, true);
+  nan.rewards[1] = std::nanf("");
+  EXPECT_THROW(buf.add(nan), InvalidInput);
+  EXPECT_EQ(buf.num_episodes(), 0);
+  for (int i = 0; i < 5; ++i) buf.add(make_episode(4, static_cast<float>(i), true));
+  EXPECT_LE(buf.num_steps(), 10);
+  EXPECT_EQ(buf.episodes().back().obs[0], 4000.f);
+}
+
+TEST(ReplayBuffer, SaveLoadRoundTrip) {
+  ReplayBuffer a(2, 1, 3, {}), b(2, 1, 3, {});
+  a.add(make_episode(3, 1, true));
+  a.add(make_episode(5, 2, false));
+  std::stringstream ss;
+  a.save(ss);
+  b.load(ss);
+  ASSERT_EQ(b.num_episodes(), 2);
+  EXPECT_EQ(b.episodes()[1].obs, a.episodes()[1].obs);
+  EXPECT_EQ(b.episodes()[1].truncated, true);
+}
+
+// ---------------------------------------------------------------- configs
+namespace {
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const auto p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+const char* kTinyRun = R"(seed: 3
+env: {name: tiger_door, obs: vector}
+teacher: {name: oracle}
+algo: {name: tgrl, net: {lstm: 16, mlp: [16]}}
+train: {env_steps: 400, episodes_per_iter: 4, updates_per_iter: 3, batch: 4, start_episodes: 2,
+        eval_every: 2, eval_episodes: 2, final_eval_episodes: 2, checkpoint_every: 2}
+)";
+std::string error_of(const std::string& yaml, const std::vector<std::string>& ov = {}) {
+  const auto path = write_tmp("tgrl_cfg_test.yaml", yaml);
+  try {
+    build_run_from_file(path, ov, "", nullptr);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Config, RefusesUnknownKeyWithFileAndLine) {
+  const std::string e = error_of(std::string(kTinyRun) + "bogus: 1\n");
+  EXPECT_NE(e.find("tgrl_cfg_test.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'bogus'"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 7"), std::string::npos) << e;
+}
+
+TEST(Config, RefusesUnknownNestedKeyWrongTypeAndRange) {
+  EXPECT_NE(error_of(kTinyRun, {"algo.alhpa=3"}).find("algo.alhpa"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"algo.alpha=abc"}).find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"algo.gamma=1.5"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"train.batch=2.5"}).find("expected an integer"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"algo.name=nope"}).find("unknown algorithm 'nope'"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"algo.net.mlp=7"}).find("list"), std::string::npos);
+  EXPECT_NE(error_of(kTinyRun, {"algo.estimator=magic"}).find("not one of"), std::string::npos);
+  EXPECT_EQ(error_of(kTinyRun, {"algo.alpha=2"}), "");
+}
+
+TEST(Config, ParseErrorNamesFileAndLine) {
+  const auto path = write_tmp("tgrl_bad.yaml", "seed: 1\nenv: [unclosed\n");
+  try {
+    load_yaml_file(path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("tgrl_bad.yaml:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, ShippedConfigsAreValid) {
+  for (auto name : {"tgrl", "tsl"}) {
+    const std::string path = std::string(TGRL_SOURCE_DIR) + "/config/tiger_door/" + name + ".yaml";
+    EXPECT_NO_THROW(build_run_from_file(path, {}, "", nullptr)) << path;
+  }
+}
+
+// ---------------------------------------------------------------- checkpoints
+TEST(Checkpoint, CorruptFileIsRefused) {
+  const auto p = (fs::temp_directory_path() / "tgrl_ck_test.tgrl").string();
+  write_checkpoint(p, {{"a", "hello"}, {"b", std::string(100, 'x')}});
+  auto s = read_checkpoint(p);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].second, "hello");
+  {
+    std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(-3, std::ios::end);
+    f.put('y');
+  }
+  EXPECT_THROW(read_checkpoint(p), std::runtime_error);
+}
+
+namespace {
+// Main-policy action distributions along a fixed observation sequence.
+Vec probe(Trainer& t) {
+  auto actor = t.algorithm().make_actor(PolicyId::Main);
+  std::mt19937_64 rng(0);
+  Vec out;
+  for (int i = 0; i < 6; ++i) {
+    Vec obs(30, 0.f);
+    obs[i] = 1.f;
+    actor->act(obs, true, rng);
+    for (float x : actor->last_distribution()) out.push_back(x);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Checkpoint, ResumeContinuesExactly) {
+  const auto path = write_tmp("tgrl_resume.yaml", kTinyRun);
+  const auto dir_a = (fs::temp_directory_path() / "tgrl_resume_a").string();
+  const auto dir_b = (fs::temp_directory_path() / "tgrl_resume_b").string();
+  fs::remove_all(dir_a);
+  fs::remove_all(dir_b);
+  // Uninterrupted: 4 iterations (checkpoint written after iteration 2).
+  auto a = build_run_from_file(path, {}, dir_a, nullptr);
+  a.trainer->log = nullptr;
+  for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  fs::create_directories(dir_b);
+  fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");
+  for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  // Interrupted: a fresh process state resumes from the iteration-2 checkpoint.
+  auto b = build_run_from_file(path, {}, dir_b, nullptr);
+  b.trainer->log = nullptr;
+  b.trainer->load_checkpoint(b.trainer->checkpoint_path());
+  EXPECT_EQ(b.trainer->iterations(), 2);
+  for (int i = 0; i < 2; ++i) b.trainer->iterate();
+  EXPECT_EQ(a.trainer->env_steps(), b.trainer->env_steps());
+  EXPECT_EQ(a.trainer->algorithm().lambda(), b.trainer->algorithm().lambda());
+  EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));  // bitwise equal networks
+  // and a run that is not resumed differs (the probe is sensitive)
+  auto c = build_run_from_file(path, {"seed=4"}, "", nullptr);
+  c.trainer->log = nullptr;
+  for (int i = 0; i < 4; ++i) c.trainer->iterate();
+  EXPECT_NE(probe(*a.trainer), probe(*c.trainer));
+}
+
+TEST(Training, DeterministicForASeed) {
+  const auto path = write_tmp("tgrl_det.yaml", kTinyRun);
+  auto a = build_run_from_file(path, {}, "", nullptr);
+  auto b = build_run_from_file(path, {}, "", nullptr);
+  a.trainer->log = b.trainer->log = nullptr;
+  for (int i = 0; i < 3; ++i) a.trainer->iterate(), b.trainer->iterate();
+  EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
+}
+
+// ---------------------------------------------------------------- learning smoke tests
+// Imitation of a state-dependent teacher on a toy buffer: every guided learner must learn it.
+class Smoke : public ::testing::TestWithParam<std::string> {};
+TEST_P(Smoke, LearnsTeacherOnToyBufferInSeconds) {
+  set_compute_threads(1);
+  ObsSpec os{{4}};
+  ActionSpec as;
+  as.n = 4;
+  YAML::Node cfg = YAML::Load(GetParam());
+  auto algo = make_algorithm({os, as, 0}, ConfigReader(cfg, "smoke"));
+  ReplayBuffer buf(4, 1, 4, {});
+  std::mt19937_64 rng(0);
+  for (int e = 0; e < 20; ++e) {
+    Episode ep;
+    const int L = 5 + static_cast<int>(rng() % 20);
+    for (int t = 0; t <= L; ++t) {
+      for (int i = 0; i < 4; ++i) ep.obs.push_back(i == t % 4 ? 1.f : 0.f);
+      for (int k = 0; k < 4; ++k) ep.teacher.push_back(k == t % 4 ? 1.f : 0.f);
+      if (t < L) ep.actions.push_back(static_cast<float>(rng() % 4)), ep.rewards.push_back(0.f);
+    }
+    ep.truncated = true;
+    ep.policy = e % 2 ? PolicyId::Aux : PolicyId::Main;
+    buf.add(ep);
+  }
+  for (int u = 0; u < 300; ++u) {
+    Stats st = algo->update(buf.sample(8, 0.9, rng));
+    for (auto& kv : st) ASSERT_TRUE(std::isfinite(kv.second)) << kv.first;
+  }
+  auto actor = algo->make_actor(PolicyId::Main);
+  double p = 0;
+  for (int t = 0; t < 12; ++t) {
+    Vec o(4, 0.f);
+    o[t % 4] = 1.f;
+    actor->act(o, true, rng);
+    p += actor->last_distribution()[t % 4] / 12;
+  }
+  EXPECT_GT(p, 0.75) << GetParam();  // chance: 0.25
+}
+INSTANTIATE_TEST_SUITE_P(Algorithms, Smoke,
+                         ::testing::Values("{name: tsl, net: {lstm: 32}}", "{name: tsl, loss: supervised, net: {lstm: 32}}",
+                                           "{name: fixed, coef: 1.0, net: {lstm: 32}}",
+                                           "{name: tgrl, alpha: 3, lambda_init: 0, net: {lstm: 32}}"));
