@@ -1,4 +1,4 @@
-# TSL (teacher-student learning: RL on the cross-entropy reward) on Tiger Door, same budget and machinery as tgrl.yaml.
+# TSL (teacher-student learning) on Tiger Door, same budget and machinery as tgrl.yaml.
 seed: 0
 threads: 1
 env:
@@ -11,7 +11,7 @@ teacher:
   success_rate: 1.0  # 0.8 / 0.4: the paper's sub-optimal teachers (Table 1)
 algo:
   name: tsl
-  loss: rl          # supervised: cross-entropy to the teacher on student data
+  loss: supervised  # DAgger-like cross-entropy to the teacher on student data (the paper's TSL); rl: RL on the -CE reward
   gamma: 0.9
   tau: 0.005
   lr: 3.0e-4
