@@ -84,7 +84,8 @@ GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& c
   pi_ = SeqNet(ctx.obs, K_, K_, cfg.net);
   std::vector<torch::Tensor> q_params;
   if (has_reward_critic_) {
-    const int64_t heads = has_aux_ ? 4 : 2;
+    // heads: [soft Q^pi x2 (actors)] + for TGRL [task-only Q^pi x2, task-only Q^pi_R x2] (estimator)
+    const int64_t heads = has_aux_ ? 6 : 2;
     q_r_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
     q_r_tgt_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
     hard_update(*q_r_tgt_, *q_r_);
@@ -171,7 +172,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   }
 
   // ---- critics
-  torch::Tensor q_r, q_i, y_r;
+  torch::Tensor q_r, q_i, y_r, y_rm;
   torch::Tensor critic_loss = torch::zeros({});
   {
     torch::Tensor pn, logpn;
@@ -189,14 +190,17 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
         auto qt = q_r_tgt_->forward(in).index_select(0, nxt);
         y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta * logpn)).sum(1);
         if (has_aux_) {
-          auto pan = p_a.index_select(0, nxt), logpan = logp_a.index_select(0, nxt);
-          y_ra = rew + not_done * (pan * (twin_min(qt, 2, K_) - beta * logpan)).sum(1);
+          // Task values without the entropy bonus: the estimator compares J_R, and a soft value
+          // would credit the more random policy with its entropy.
+          auto pan = p_a.index_select(0, nxt);
+          y_rm = rew + not_done * (pn * twin_min(qt, 2, K_)).sum(1);
+          y_ra = rew + not_done * (pan * twin_min(qt, 4, K_)).sum(1);
         }
       }
       auto qc = q_r.index_select(0, cur);
-      for (int64_t h = 0; h < (has_aux_ ? 4 : 2); ++h) {
+      for (int64_t h = 0; h < (has_aux_ ? 6 : 2); ++h) {
         auto qh = qc.narrow(1, h * K_, K_).gather(1, act).squeeze(1);
-        critic_loss = critic_loss + torch::mse_loss(qh, h < 2 ? y_r : y_ra);
+        critic_loss = critic_loss + torch::mse_loss(qh, h < 2 ? y_r : (h < 4 ? y_rm : y_ra));
       }
     }
     if (has_imitation_) {
@@ -249,15 +253,15 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     loss_aux = l.item<double>();
 
     if (g_.estimator == Guidance::Estimator::Buffer) {
-      // Proposition 3 on this batch: A_{pi_R} from the pi_R heads, A_pi from the pi heads.
-      auto qa = twin_min(q_r.detach().index_select(0, cur), 2, K_).contiguous();
-      auto qm = qr_main.contiguous();
+      // Proposition 3 on this batch, on the task-only heads of pi and pi_R.
+      auto qcur = q_r.detach().index_select(0, cur);
+      auto qm = twin_min(qcur, 2, K_).contiguous(), qa = twin_min(qcur, 4, K_).contiguous();
       auto pm = p_c.detach().contiguous(), pa = pa_c.detach().contiguous();
       auto a64 = act.squeeze(1).contiguous();
       diff = performance_difference(M, K_, b.weight.data(), b.gamma_t.data(), a64.data_ptr<int64_t>(),
                                     qm.data_ptr<float>(), pm.data_ptr<float>(), qa.data_ptr<float>(),
                                     pa.data_ptr<float>());
-      const double spread = y_r.std().item<double>();
+      const double spread = y_rm.std().item<double>();
       if (g_.lambda_per_update) {
         ndiff = lagrange_.step(diff, spread);
       } else {

@@ -1,8 +1,8 @@
 // Recurrent discrete soft actor-critic with teacher guidance: the shared machinery of TGRL and
 // of the RL-only, TSL and fixed-coefficient baselines (private header: includes torch).
 //
-// Critics: Q_R (task reward; twin heads w.r.t. pi, plus twin heads w.r.t. pi_R for the
-// Proposition 3 estimator when pi_R exists) and Q_I (imitation reward, twin heads). Following the
+// Critics: Q_R (task reward; soft twin heads w.r.t. pi for the actors, plus task-only twin heads
+// w.r.t. pi and w.r.t. pi_R for the Proposition 3 estimator when pi_R exists) and Q_I (imitation reward, twin heads). Following the
 // authors' prototype, Q_I covers future steps only and the actor adds the current step's clipped
 // log pi_bar(a|o^T) exactly, from the stored teacher label:
 //   Q_R target  y_R = r + gamma (1 - d) sum_a' pi(a'|h') [min Q_R^tgt(h',a') - beta log pi(a'|h')]
