@@ -4,7 +4,8 @@
     scripts/plot_curves.py --out fig.png [--title T] RUN_GLOB:LABEL [RUN_GLOB:LABEL ...]
     scripts/plot_curves.py --out td.png --title "Tiger Door" "runs/td_tgrl_s*":TGRL "runs/td_tsl_s*":TSL
 
-Needs Debian python3 with python3-matplotlib: the shebang is /usr/bin/python3, not a pyenv one.
+Needs Debian python3 with python3-matplotlib: the shebang is /usr/bin/python3, and another python3
+without matplotlib (pyenv, venv) re-runs the script with /usr/bin/python3.
 
 Each run directory holds a metrics.csv whose header includes env_steps, eval_success and coef
 (as written by tgrl_train). For every label, the runs matching its glob are interpolated on a
@@ -20,7 +21,15 @@ import math
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    # e.g. `python3 scripts/plot_curves.py` with a pyenv/venv python3 first on PATH: re-run with
+    # Debian's, which has python3-matplotlib (scripts/install_deps.sh)
+    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and \
+            os.access("/usr/bin/python3", os.X_OK):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3", os.path.abspath(__file__)] + sys.argv[1:])
+    raise
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
