@@ -33,7 +33,8 @@ algo:
 train:
   env_steps: 10000
   episodes_per_iter: 5
-  updates_per_iter: 100
+  updates_per_iter: 100  # paper: 500 (fits 10k steps in minutes on 2 cores)
+  window: 15             # sample 15-step windows (zero initial state); 0: whole episodes
   batch: 32
   start_episodes: 5
   eval_every: 2
