@@ -130,6 +130,18 @@ TEST(PerformanceDifference, MatchesExactValueOnTabularMdp) {
   // expectation of the replay estimator with weight = 1 per episode.
   std::vector<float> w, gt, qm, pm, qa, pa;
   std::vector<int64_t> act;
+  // One (s, a, t) tuple with estimator weight `weight`.
+  auto push = [&](double weight, int t, int s, int a) {
+    w.push_back(static_cast<float>(weight));
+    gt.push_back(static_cast<float>(std::pow(g, t)));
+    act.push_back(a);
+    for (int k = 0; k < 2; ++k) {
+      qm.push_back(static_cast<float>(Qpi[t][s][k]));
+      qa.push_back(static_cast<float>(Qpr[t][s][k]));
+      pm.push_back(static_cast<float>(pi[s][k]));
+      pa.push_back(static_cast<float>(pr[s][k]));
+    }
+  };
   std::array<double, 4> d{1, 0, 0, 0};
   for (int t = 0; t < Mdp::H; ++t) {
     std::array<double, 4> nd{0, 0, 0, 0};
@@ -137,15 +149,7 @@ TEST(PerformanceDifference, MatchesExactValueOnTabularMdp) {
       for (int a = 0; a < 2; ++a) {
         const double pr_sa = d[s] * beh[s][a];
         if (pr_sa <= 0) continue;
-        w.push_back(static_cast<float>(pr_sa));
-        gt.push_back(static_cast<float>(std::pow(g, t)));
-        act.push_back(a);
-        for (int k = 0; k < 2; ++k) {
-          qm.push_back(static_cast<float>(Qpi[t][s][k]));
-          qa.push_back(static_cast<float>(Qpr[t][s][k]));
-          pm.push_back(static_cast<float>(pi[s][k]));
-          pa.push_back(static_cast<float>(pr[s][k]));
-        }
+        push(pr_sa, t, s, a);
         for (int s2 = 0; s2 < 4; ++s2) nd[s2] += pr_sa * m.P[s][a][s2];
       }
     d = nd;
@@ -162,15 +166,7 @@ TEST(PerformanceDifference, MatchesExactValueOnTabularMdp) {
     int s = 0;
     for (int t = 0; t < Mdp::H && s != 3; ++t) {
       const int a = u(rng) < beh[s][0] ? 0 : 1;
-      w.push_back(1.0f / B);
-      gt.push_back(static_cast<float>(std::pow(g, t)));
-      act.push_back(a);
-      for (int k = 0; k < 2; ++k) {
-        qm.push_back(static_cast<float>(Qpi[t][s][k]));
-        qa.push_back(static_cast<float>(Qpr[t][s][k]));
-        pm.push_back(static_cast<float>(pi[s][k]));
-        pa.push_back(static_cast<float>(pr[s][k]));
-      }
+      push(1.0 / B, t, s, a);
       double x = u(rng), acc = 0;
       int s2 = 0;
       for (; s2 < 3; ++s2)
