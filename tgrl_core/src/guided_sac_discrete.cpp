@@ -28,7 +28,6 @@ class SeqActor : public Actor {
   }
   Vec act(const Vec& obs, bool deterministic, std::mt19937_64& rng) override {
     torch::NoGradGuard ng;
-    std::vector<int64_t> shape{1};
     auto t = torch::from_blob(const_cast<float*>(obs.data()), {static_cast<int64_t>(obs.size())}, torch::kFloat32);
     auto logits = net_->step(t.unsqueeze(0), prev_, state_);
     auto p = torch::softmax(logits, 1).contiguous();
@@ -308,29 +307,29 @@ void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collect
   }
 }
 
+std::vector<std::pair<const char*, SeqNet*>> GuidedSacDiscrete::modules() {
+  return {{"pi", &pi_}, {"pi_aux", &pi_aux_}, {"q_r", &q_r_}, {"q_r_tgt", &q_r_tgt_}, {"q_i", &q_i_}, {"q_i_tgt", &q_i_tgt_}};
+}
+
+std::vector<std::pair<const char*, std::unique_ptr<torch::optim::Adam>*>> GuidedSacDiscrete::optimizers() {
+  return {{"opt_pi", &opt_pi_}, {"opt_aux", &opt_aux_}, {"opt_q", &opt_q_}};
+}
+
 std::string GuidedSacDiscrete::save_state() const {
+  auto* self = const_cast<GuidedSacDiscrete*>(this);  // the lists hand out pointers; nothing is modified
   torch::serialize::OutputArchive ar;
-  auto put_module = [&](const char* key, const SeqNet& m) {
-    if (!m) return;
+  for (auto& [key, m] : self->modules()) {
+    if (!*m) continue;
     torch::serialize::OutputArchive sub;
-    m->save(sub);
+    (*m)->save(sub);
     ar.write(key, sub);
-  };
-  auto put_opt = [&](const char* key, const std::unique_ptr<torch::optim::Adam>& o) {
-    if (!o) return;
+  }
+  for (auto& [key, o] : self->optimizers()) {
+    if (!*o) continue;
     torch::serialize::OutputArchive sub;
-    o->save(sub);
+    (*o)->save(sub);
     ar.write(key, sub);
-  };
-  put_module("pi", pi_);
-  put_module("pi_aux", pi_aux_);
-  put_module("q_r", q_r_);
-  put_module("q_r_tgt", q_r_tgt_);
-  put_module("q_i", q_i_);
-  put_module("q_i_tgt", q_i_tgt_);
-  put_opt("opt_pi", opt_pi_);
-  put_opt("opt_aux", opt_aux_);
-  put_opt("opt_q", opt_q_);
+  }
   std::ostringstream misc;
   misc.precision(17);
   misc << updates_ << ' ' << iter_diff_sum_ << ' ' << iter_spread_sum_ << ' ' << iter_count_;
@@ -348,27 +347,18 @@ void GuidedSacDiscrete::load_state(const std::string& bytes) {
   ar.load_from(is);
   if (read_string(ar, "name") != name_)
     throw std::runtime_error("checkpoint holds algorithm '" + read_string(ar, "name") + "', config says '" + name_ + "'");
-  auto get_module = [&](const char* key, SeqNet& m) {
-    if (!m) return;
+  for (auto& [key, m] : modules()) {
+    if (!*m) continue;
     torch::serialize::InputArchive sub;
     ar.read(key, sub);
-    m->load(sub);
-  };
-  auto get_opt = [&](const char* key, std::unique_ptr<torch::optim::Adam>& o) {
-    if (!o) return;
+    (*m)->load(sub);
+  }
+  for (auto& [key, o] : optimizers()) {
+    if (!*o) continue;
     torch::serialize::InputArchive sub;
     ar.read(key, sub);
-    o->load(sub);
-  };
-  get_module("pi", pi_);
-  get_module("pi_aux", pi_aux_);
-  get_module("q_r", q_r_);
-  get_module("q_r_tgt", q_r_tgt_);
-  get_module("q_i", q_i_);
-  get_module("q_i_tgt", q_i_tgt_);
-  get_opt("opt_pi", opt_pi_);
-  get_opt("opt_aux", opt_aux_);
-  get_opt("opt_q", opt_q_);
+    (*o)->load(sub);
+  }
   lagrange_.deserialize(read_string(ar, "lagrange"));
   std::istringstream misc(read_string(ar, "misc"));
   misc >> updates_ >> iter_diff_sum_ >> iter_spread_sum_ >> iter_count_;

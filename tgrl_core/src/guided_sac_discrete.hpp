@@ -60,6 +60,9 @@ class GuidedSacDiscrete : public Algorithm {
 
  private:
   PackedInput to_input(const SequenceBatch& b) const;
+  /// Every network and optimizer by checkpoint key (one list for save and load).
+  std::vector<std::pair<const char*, SeqNet*>> modules();
+  std::vector<std::pair<const char*, std::unique_ptr<torch::optim::Adam>*>> optimizers();
   std::string name_;
   AlgorithmContext ctx_;
   DiscreteSacConfig cfg_;
