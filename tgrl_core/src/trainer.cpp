@@ -113,11 +113,15 @@ bool Trainer::iterate() {
     ++episodes_;
     fresh.push_back(std::move(ep));
   }
-  double succ = 0, ret = 0;
-  int nmain = 0;
-  for (auto& e : fresh)
-    if (e.policy == PolicyId::Main) succ += e.success, ret += e.total_return(), ++nmain;
-  if (nmain) recent_success_ = succ / nmain, recent_return_ = ret / nmain;
+  // Training-episode statistics per collecting policy (main, aux).
+  double succ[2] = {0, 0}, ret[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (auto& e : fresh) {
+    const int k = e.policy == PolicyId::Aux ? 1 : 0;
+    succ[k] += e.success, ret[k] += e.total_return(), ++n[k];
+  }
+  if (n[0]) recent_success_ = succ[0] / n[0], recent_return_ = ret[0] / n[0];
+  if (n[1]) recent_aux_success_ = succ[1] / n[1], recent_aux_return_ = ret[1] / n[1];
   for (auto& e : fresh) buffer_.add(e);
   std::vector<const Episode*> ptrs;
   for (auto& e : fresh) ptrs.push_back(&e);
@@ -189,11 +193,11 @@ void Trainer::write_metrics_row(const EvalResult& ev) {
   if (metrics_csv_.empty())
     metrics_csv_ =
         "env_steps,episodes,iteration,updates,wall_s,eval_success,eval_return,eval_length,train_success,"
-        "train_return,coef,lambda,loss_q,loss_pi,diff_norm,agreement,updates_per_s\n";
+        "train_return,aux_success,aux_return,coef,lambda,loss_q,loss_pi,diff_norm,agreement,updates_per_s\n";
   std::ostringstream os;
   os << std::setprecision(6) << env_steps_ << ',' << episodes_ << ',' << iterations_ << ',' << updates_ << ','
      << w << ',' << ev.success_rate << ',' << ev.mean_return << ',' << ev.mean_length << ',' << recent_success_
-     << ',' << recent_return_ << ',' << algo_->coef() << ',' << algo_->lambda() << ',' << stat("loss_q") << ','
+     << ',' << recent_return_ << ',' << recent_aux_success_ << ',' << recent_aux_return_ << ',' << algo_->coef() << ',' << algo_->lambda() << ',' << stat("loss_q") << ','
      << stat("loss_pi") << ',' << stat("diff_norm") << ',' << ev.agreement << ','
      << (update_seconds_ > 0 ? static_cast<double>(updates_) / update_seconds_ : 0.0) << '\n';
   metrics_csv_ += os.str();
@@ -256,7 +260,7 @@ void Trainer::save_checkpoint(const std::string& path) const {
   st.precision(17);
   st << env_steps_ << ' ' << episodes_ << ' ' << iterations_ << ' ' << updates_ << ' ' << steps_to_target_ << ' '
      << wall_to_target_ << ' ' << wall() << ' ' << update_seconds_ << ' ' << recent_success_ << ' '
-     << recent_return_ << ' ' << cfg_.env_steps << '\n'
+     << recent_return_ << ' ' << recent_aux_success_ << ' ' << recent_aux_return_ << ' ' << cfg_.env_steps << '\n'
      << rng_;
   std::vector<std::pair<std::string, std::string>> sections{
       {"trainer", st.str()}, {"algorithm", algo_->save_state()}, {"metrics", metrics_csv_}};
@@ -279,7 +283,8 @@ void Trainer::load_checkpoint(const std::string& path) {
   double wall_saved = 0;
   int64_t budget_saved = 0;
   if (!(st >> env_steps_ >> episodes_ >> iterations_ >> updates_ >> steps_to_target_ >> wall_to_target_ >>
-        wall_saved >> update_seconds_ >> recent_success_ >> recent_return_ >> budget_saved >> rng_))
+        wall_saved >> update_seconds_ >> recent_success_ >> recent_return_ >> recent_aux_success_ >>
+        recent_aux_return_ >> budget_saved >> rng_))
     throw std::runtime_error(path + ": corrupt trainer section");
   (void)budget_saved;
   wall_offset_ = wall_saved;

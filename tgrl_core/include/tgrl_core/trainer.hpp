@@ -81,6 +81,7 @@ class Trainer {
   int64_t steps_to_target_ = -1;
   double wall_to_target_ = -1, wall_offset_ = 0, update_seconds_ = 0;
   double recent_success_ = 0, recent_return_ = 0;  // over the last iteration's main-policy episodes
+  double recent_aux_success_ = 0, recent_aux_return_ = 0;  // ... and its pi_R episodes
   Stats last_stats_;
   std::string metrics_csv_;  // everything written to metrics.csv (restored on resume)
 };
