@@ -201,7 +201,7 @@ TEST(ReplayBuffer, PacksLongestFirstWithoutPadding) {
   ReplayBuffer buf(2, 1, 3, {});
   buf.add(make_episode(2, 1, true));
   buf.add(make_episode(4, 2, false));
-  SequenceBatch b = buf.pack({{0, 0, 2}, {1, 0, 4}}, 0.5, 0.5);
+  SequenceBatch b = buf.pack({{0, 0, 2}, {1, 0, 4}}, 0.5, {0.5, 0.5});
   // positions: 3 + 5 = 8, transitions 2 + 4 = 6: nothing padded
   EXPECT_EQ(b.num_positions(), 8);
   EXPECT_EQ(b.num_transitions(), 6);
@@ -243,6 +243,28 @@ TEST(ReplayBuffer, WindowsKeepPreviousActionAndTrueTimestep) {
     }
     for (int64_t k = 0; k < static_cast<int64_t>(b.batch_sizes.size()); ++k) EXPECT_LE(k, 3);
   }
+}
+
+TEST(ReplayBuffer, PerEpisodeWindowsWeighShortEpisodesEqually) {
+  ReplayConfig cfg;
+  cfg.window = 10;
+  cfg.window_per_episode = true;
+  ReplayBuffer buf(2, 1, 3, cfg);
+  buf.add(make_episode(100, 1, false));
+  buf.add(make_episode(5, 2, true));
+  std::mt19937_64 rng(2);
+  int64_t short_seqs = 0, seqs = 0;
+  double weight_sum = 0;
+  for (int r = 0; r < 200; ++r) {
+    SequenceBatch b = buf.sample(8, 0.9, rng);
+    for (int64_t i = 0; i < b.num_transitions(); ++i) weight_sum += b.weight[i];
+    for (int64_t p = 0; p < b.batch_sizes[0]; ++p) short_seqs += b.obs[p * 2] >= 2000, ++seqs;
+    EXPECT_LE(static_cast<int64_t>(b.batch_sizes.size()), 11);  // at most 10 steps + next obs
+  }
+  EXPECT_NEAR(static_cast<double>(short_seqs) / seqs, 0.5, 0.06);
+  // sum_i w_i * 1 is an unbiased estimate of the mean episode length, (100 + 5) / 2
+  // (standard error over 1600 draws: 47.5 / 40 = 1.2)
+  EXPECT_NEAR(weight_sum / 200, 52.5, 4.0);
 }
 
 TEST(ReplayBuffer, RefusesMalformedEpisodesAndEvictsOldest) {

@@ -46,14 +46,21 @@ void ReplayBuffer::add(Episode ep) {
 SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64& rng) const {
   if (episodes_.empty()) throw std::logic_error("ReplayBuffer::sample on an empty buffer");
   std::vector<std::array<int64_t, 3>> seqs;
+  std::vector<double> weights;
   seqs.reserve(batch);
-  if (cfg_.window <= 0) {
+  const double B = static_cast<double>(batch);
+  if (cfg_.window <= 0 || cfg_.window_per_episode) {
+    // Episodes uniformly; a window (if any) uniformly within the episode. Weight L/(n B) makes
+    // sum_i w_i x_i an unbiased estimate of E_episode[sum_t x_t].
     std::uniform_int_distribution<int64_t> pick(0, num_episodes() - 1);
     for (int64_t b = 0; b < batch; ++b) {
-      const int64_t e = pick(rng);
-      seqs.push_back({e, 0, episodes_[e].length()});
+      const int64_t e = pick(rng), L = episodes_[e].length();
+      const int64_t n = cfg_.window > 0 ? std::min(cfg_.window, L) : L;
+      const int64_t start = n < L ? std::uniform_int_distribution<int64_t>(0, L - n)(rng) : 0;
+      seqs.push_back({e, start, n});
+      weights.push_back(static_cast<double>(L) / (static_cast<double>(n) * B));
     }
-    return pack(seqs, gamma, 1.0 / static_cast<double>(batch));
+    return pack(seqs, gamma, weights);
   }
   // Windows start at a step drawn uniformly over all stored steps.
   std::vector<int64_t> cum(episodes_.size());
@@ -70,14 +77,20 @@ SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64&
     total += n;
   }
   const double mean_len = static_cast<double>(acc) / static_cast<double>(episodes_.size());
-  return pack(seqs, gamma, mean_len / static_cast<double>(total));
+  weights.assign(seqs.size(), mean_len / static_cast<double>(total));
+  return pack(seqs, gamma, weights);
 }
 
 SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs_in, double gamma,
-                                 double weight_per_step) const {
+                                 const std::vector<double>& weights_in) const {
+  if (weights_in.size() != seqs_in.size()) throw std::invalid_argument("pack: one weight per sequence");
   // Longest first, as PackedSequence requires; ties keep sampling order (stable, deterministic).
-  std::vector<std::array<int64_t, 3>> seqs = seqs_in;
-  std::stable_sort(seqs.begin(), seqs.end(), [](auto& a, auto& b) { return a[2] > b[2]; });
+  std::vector<size_t> order(seqs_in.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return seqs_in[a][2] > seqs_in[b][2]; });
+  std::vector<std::array<int64_t, 3>> seqs;
+  std::vector<double> weights;
+  for (size_t i : order) seqs.push_back(seqs_in[i]), weights.push_back(weights_in[i]);
   SequenceBatch out;
   out.num_sequences = static_cast<int64_t>(seqs.size());
   const int64_t T = seqs.empty() ? 0 : seqs.front()[2] + 1;  // positions per sequence: n + 1
@@ -121,7 +134,7 @@ SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs
       out.reward.push_back(ep.rewards[t]);
       out.done.push_back((ep.terminated && t == ep.length() - 1) ? 1.f : 0.f);
       out.gamma_t.push_back(static_cast<float>(std::pow(gamma, static_cast<double>(t))));
-      out.weight.push_back(static_cast<float>(weight_per_step));
+      out.weight.push_back(static_cast<float>(weights[b]));
       out.policy.push_back(static_cast<int64_t>(ep.policy));
     }
   }

@@ -33,6 +33,7 @@ TrainConfig TrainConfig::from(ConfigReader r) {
   c.stop_at_target = r.get_bool("stop_at_target", c.stop_at_target);
   c.replay.capacity_steps = r.get_int("buffer_steps", c.replay.capacity_steps, 1, int64_t(1) << 40);
   c.replay.window = r.get_int("window", c.replay.window, 0, 1 << 20);
+  c.replay.window_per_episode = r.get_enum("window_sampling", "steps", {"steps", "episodes"}) == "episodes";
   r.finish();
   return c;
 }

@@ -59,7 +59,11 @@ struct SequenceBatch {
 
 struct ReplayConfig {
   int64_t capacity_steps = 1000000;  // oldest episodes are dropped beyond this many transitions
-  int64_t window = 0;                // 0: sample whole episodes; >0: windows of this many steps
+  int64_t window = 0;                // 0: sample whole episodes; >0: windows of at most this many steps
+  /// With windows: true draws the episode uniformly (then the window's start uniformly within it),
+  /// so short episodes weigh as much as long ones, as whole-episode sampling does; false draws the
+  /// start uniformly over all stored steps.
+  bool window_per_episode = false;
 };
 
 class ReplayBuffer {
@@ -72,9 +76,10 @@ class ReplayBuffer {
   const std::deque<Episode>& episodes() const { return episodes_; }
   /// Samples `batch` sequences uniformly (episodes, or windows starting uniformly over steps).
   SequenceBatch sample(int64_t batch, double gamma, std::mt19937_64& rng) const;
-  /// Packs the given sequences (episode index, first step, number of steps).
+  /// Packs the given sequences (episode index, first step, number of steps); `weights[i]` is the
+  /// estimator weight of every step of sequence i.
   SequenceBatch pack(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
-                     double weight_per_step) const;
+                     const std::vector<double>& weights) const;
 
   void save(std::ostream& os) const;
   void load(std::istream& is);
