@@ -13,6 +13,7 @@ DiscreteSacConfig DiscreteSacConfig::from(ConfigReader& r) {
   c.epsilon = r.get_double("epsilon", c.epsilon, 0.0, 1.0);
   c.ce_clip = r.get_double("ce_clip", c.ce_clip, 0.0, 1000.0);
   c.grad_clip = r.get_double("grad_clip", c.grad_clip, 0.0, 1e9);
+  c.soft_q = r.get_bool("soft_q", c.soft_q);
   c.net = NetConfig::from(r.child("net"));
   return c;
 }
@@ -143,6 +144,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   auto act = to_tensor(b.action, {M}).to(torch::kLong).unsqueeze(1);
   auto rew = to_tensor(b.reward, {M}), done = to_tensor(b.done, {M});
   const double beta = cfg_.entropy, gamma = cfg_.gamma;
+  const double beta_q = cfg_.soft_q ? beta : 0.0;  // entropy bonus inside the critic's values
   const double c = coef();
   Stats st;
 
@@ -187,7 +189,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       {
         torch::NoGradGuard ng;
         auto qt = q_r_tgt_->forward(in).index_select(0, nxt);
-        y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta * logpn)).sum(1);
+        y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta_q * logpn)).sum(1);
         if (has_aux_) {
           // Task values without the entropy bonus: the estimator compares J_R, and a soft value
           // would credit the more random policy with its entropy.

@@ -5,7 +5,8 @@
 // w.r.t. pi and w.r.t. pi_R for the Proposition 3 estimator when pi_R exists) and Q_I (imitation reward, twin heads). Following the
 // authors' prototype, Q_I covers future steps only and the actor adds the current step's clipped
 // log pi_bar(a|o^T) exactly, from the stored teacher label:
-//   Q_R target  y_R = r + gamma (1 - d) sum_a' pi(a'|h') [min Q_R^tgt(h',a') - beta log pi(a'|h')]
+//   Q_R target  y_R = r + gamma (1 - d) sum_a' pi(a'|h') [min Q_R^tgt(h',a') - beta_q log pi(a'|h')]
+//               (beta_q = beta with soft_q, else 0)
 //   Q_I target  y_I =     gamma (1 - d) sum_a' pi(a'|h') [clip(log pi_bar(a'|o'^T)) + min Q_I^tgt(h',a')]
 //   pi loss   = E_h sum_a pi(a|h) [beta log pi(a|h) - w_R Q_R(h,a) - c (clip(log pi_bar(a|o^T)) + Q_I(h,a))]
 //   pi_R loss = E_h sum_a pi_R(a|h) [beta log pi_R(a|h) - Q_R(h,a)]      (Q_R w.r.t. pi, as the paper)
@@ -28,6 +29,10 @@ struct DiscreteSacConfig {
   double epsilon = 0.1;   // uniform-random action probability while collecting
   double ce_clip = 18.0;  // log pi_bar clipped to [-ce_clip, ce_clip]
   double grad_clip = 0.0; // max gradient norm (0: off)
+  /// true: SAC's soft values (entropy bonus in the Q_R target). false: the entropy weight only
+  /// regularizes the actors and Q_R is the task value of pi (expected SARSA), so dithering earns
+  /// no value on sparse-reward gridworlds.
+  bool soft_q = false;
   NetConfig net;
   /// Reads the shared keys; `extra` lets a variant read its own keys from the same section.
   static DiscreteSacConfig from(ConfigReader& r);
