@@ -25,10 +25,11 @@ algo:
     action_embed: 16
     mlp: [128, 128]
 train:
-  env_steps: 10000
+  env_steps: 20000      # the paper plots Tiger Door to 25k
   episodes_per_iter: 5
   updates_per_iter: 100  # paper: 500 (fits 10k steps in minutes on 2 cores)
-  window: 15             # sample 15-step windows (zero initial state); 0: whole episodes
+  window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
+  window_sampling: episodes  # each episode equally likely, a window inside it
   batch: 32
   start_episodes: 5
   eval_every: 2
