@@ -27,7 +27,7 @@ algo:
 train:
   env_steps: 20000      # the paper plots Tiger Door to 25k
   episodes_per_iter: 5
-  updates_per_iter: 100  # paper: 500 (fits 10k steps in minutes on 2 cores)
+  updates_per_iter: 200  # paper: 500; 100 left seed 0 at imitation level (see README)
   window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
   window_sampling: episodes  # each episode equally likely, a window inside it
   batch: 32
