@@ -18,6 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Torch REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(mujoco REQUIRED)   # libmujoco-dev (its config needs libqhull-dev)
+find_package(urdfdom REQUIRED)  # liburdfdom-dev
 
 if(TGRL_WITH_ROS)
   find_package(catkin QUIET COMPONENTS roscpp message_generation std_msgs)

@@ -23,6 +23,10 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpng-dev</depend>
+  <depend>liburdfdom-dev</depend>
+  <depend>liburdfdom-headers-dev</depend>
+  <!-- No rosdep key is relied on for libmujoco-dev (MuJoCo 2.2.2, Debian; its CMake config
+       needs libqhull-dev); scripts/install_deps.sh installs both. -->
   <!-- No rosdep key is relied on for libtorch-dev and libcli11-dev (Debian packages);
        scripts/install_deps.sh installs them. -->
 

@@ -5,6 +5,12 @@ add_executable(test_envs test_tiger_door.cpp)
 target_link_libraries(test_envs tgrl_envs GTest::gtest_main)
 add_test(NAME test_envs COMMAND test_envs)
 
+# Shadow Hand model: URDF -> MJCF -> compiled mjModel (joints, actuators, touch, pen on the palm)
+add_executable(test_hand_model test_hand_model.cpp)
+target_link_libraries(test_hand_model tgrl_envs urdfdom::urdfdom_model GTest::gtest_main)
+target_compile_definitions(test_hand_model PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_hand_model COMMAND test_hand_model)
+
 add_executable(test_core test_core.cpp)
 target_link_libraries(test_core tgrl_run GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

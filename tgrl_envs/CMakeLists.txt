@@ -3,7 +3,10 @@ add_library(tgrl_envs STATIC
   src/registry.cpp
   src/tiger_door.cpp
   src/png.cpp
+  src/hand_model.cpp
 )
 target_include_directories(tgrl_envs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tgrl_envs PUBLIC tgrl_core_base PNG::PNG)
+target_link_libraries(tgrl_envs PUBLIC tgrl_core_base PNG::PNG mujoco::mujoco urdfdom::urdfdom_model)
+# default_hand_urdf_path(): <source dir>/urdf/shadow_hand.urdf unless $TGRL_URDF is set
+target_compile_definitions(tgrl_envs PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(tgrl_envs PRIVATE -Wall -Wextra)

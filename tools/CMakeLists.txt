@@ -11,3 +11,10 @@ target_link_libraries(tgrl_render tgrl_envs CLI11::CLI11)
 
 add_executable(tgrl_bench tgrl_bench.cpp)
 target_link_libraries(tgrl_bench tgrl_core CLI11::CLI11)
+
+# Shadow Hand: dump the generated MJCF (for `simulate`); raw mj_step speed of the compiled model.
+add_executable(tgrl_hand_mjcf tgrl_hand_mjcf.cpp)
+target_link_libraries(tgrl_hand_mjcf tgrl_envs CLI11::CLI11)
+
+add_executable(tgrl_bench_mujoco tgrl_bench_mujoco.cpp)
+target_link_libraries(tgrl_bench_mujoco tgrl_envs CLI11::CLI11)
