@@ -10,6 +10,9 @@ add_executable(test_hand_model test_hand_model.cpp)
 target_link_libraries(test_hand_model tgrl_envs urdfdom::urdfdom_model GTest::gtest_main)
 target_compile_definitions(test_hand_model PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_hand_model COMMAND test_hand_model)
+# urdf/shadow_hand.urdf is what scripts/gen_shadow_hand_urdf.py writes (no hand edits, no drift)
+add_test(NAME shadow_hand_urdf_generated COMMAND bash -c
+  "python3 ${PROJECT_SOURCE_DIR}/scripts/gen_shadow_hand_urdf.py --out ${CMAKE_CURRENT_BINARY_DIR}/shadow_hand.urdf >/dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/shadow_hand.urdf ${PROJECT_SOURCE_DIR}/urdf/shadow_hand.urdf")
 
 add_executable(test_core test_core.cpp)
 target_link_libraries(test_core tgrl_run GTest::gtest_main)
