@@ -12,7 +12,8 @@ Each run directory holds a metrics.csv whose header includes env_steps, eval_suc
 common env-step grid; the line is their mean and the shaded band spans their min..max. Runs of
 different lengths are handled: at each grid point only the runs that reached it are averaged,
 and the grid ends where the longest run ends (--common: the span that all runs cover, so that
-every point averages all runs).
+every point averages all runs; --hold-last: runs that stopped early at their target keep their
+last value, so the mean does not only follow the runs still training).
 """
 import argparse
 import csv
@@ -86,8 +87,9 @@ def read_run(path):
     return out
 
 
-def aggregate(runs, col, npts, common=False):
-    """Mean/min/max of the runs' `col` on a common grid; runs count only within their own range."""
+def aggregate(runs, col, npts, common=False, hold_last=False):
+    """Mean/min/max of the runs' `col` on a common grid; runs count only within their own range
+    (hold_last: a run that ended early, e.g. stopped at its target, keeps its last value)."""
     series = [r[col] for r in runs if col in r]
     if not series:
         return None
@@ -101,6 +103,8 @@ def aggregate(runs, col, npts, common=False):
     for i, (s, v) in enumerate(series):
         inside = (grid >= s[0]) & (grid <= s[-1])
         vals[i, inside] = np.interp(grid[inside], s, v) if s.size > 1 else v[0]
+        if hold_last:
+            vals[i, grid > s[-1]] = v[-1]
     have = np.isfinite(vals).any(axis=0)
     grid, vals = grid[have], vals[:, have]
     with np.errstate(all="ignore"):
@@ -119,6 +123,9 @@ def main(argv=None):
     ap.add_argument("--dpi", type=int, default=150)
     ap.add_argument("--common", action="store_true",
                     help="plot each label only over the env-step span all its runs cover")
+    ap.add_argument("--hold-last", action="store_true",
+                    help="a run that ended early (train.stop_at_target) keeps its last value up "
+                         "to the longest run's end, instead of dropping out of the mean")
     args = ap.parse_args(argv)
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
@@ -144,7 +151,7 @@ def main(argv=None):
             continue
         color, drew = None, False
         for ax, (col, _) in zip(axes, PANELS):
-            agg = aggregate(runs, col, args.points, args.common)
+            agg = aggregate(runs, col, args.points, args.common, args.hold_last)
             if agg is None:
                 continue
             grid, mean, lo, hi, n = agg

@@ -51,5 +51,5 @@ for g, rs in rows.items():
     pb = [r.get("pressed_button", float("nan")) for r in rs]
     print(f"| {g} | {len(rs)} | {', '.join(f'{x:.2f}' for x in sr)} | {st.mean(sr):.2f} | {', '.join(map(str, steps))} | {', '.join(map(str, wall))} | {', '.join(f'{x:.2f}' for x in pb)} |")
 PY
-/usr/bin/python3 scripts/plot_curves.py --out "$out/tgrl_vs_tsl.png" --title "Tiger Door (oracle teacher)" \
+/usr/bin/python3 scripts/plot_curves.py --hold-last --out "$out/tgrl_vs_tsl.png" --title "Tiger Door (oracle teacher)" \
   "$out/tgrl_p100_s*":TGRL "$out/tsl_p100_s*":TSL
