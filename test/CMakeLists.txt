@@ -14,10 +14,20 @@ add_test(NAME test_hand_model COMMAND test_hand_model)
 add_test(NAME shadow_hand_urdf_generated COMMAND bash -c
   "python3 ${PROJECT_SOURCE_DIR}/scripts/gen_shadow_hand_urdf.py --out ${CMAKE_CURRENT_BINARY_DIR}/shadow_hand.urdf >/dev/null && cmp ${CMAKE_CURRENT_BINARY_DIR}/shadow_hand.urdf ${PROJECT_SOURCE_DIR}/urdf/shadow_hand.urdf")
 
+# hand_pen task: rotation distance, reset, determinism, bad actions, drop, time limit
+add_executable(test_hand_pen test_hand_pen.cpp)
+target_link_libraries(test_hand_pen tgrl_envs GTest::gtest_main)
+add_test(NAME test_hand_pen COMMAND test_hand_pen)
+
 add_executable(test_core test_core.cpp)
 target_link_libraries(test_core tgrl_run GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_core COMMAND test_core)
+
+# Continuous (Box) learners and the policy-as-teacher loader (tgrl_core only)
+add_executable(test_continuous test_continuous.cpp)
+target_link_libraries(test_continuous tgrl_core GTest::gtest_main)
+add_test(NAME test_continuous COMMAND test_continuous)
 
 # tgrl_core/ and tgrl_envs/ must stay ROS-free (no ROS, message, tf or bag headers).
 add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_ros_includes.sh ${PROJECT_SOURCE_DIR})

@@ -13,7 +13,10 @@ target_compile_options(tgrl_core_base PRIVATE -Wall -Wextra)
 
 add_library(tgrl_core STATIC
   src/networks.cpp
+  src/guided_common.cpp
   src/guided_sac_discrete.cpp
+  src/guided_sac_continuous.cpp
+  src/policy_teacher.cpp
   src/algorithms.cpp
   src/trainer.cpp
 )

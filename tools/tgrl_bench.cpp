@@ -2,8 +2,12 @@
 //   tgrl_bench update --batch 32 --lengths 100 --lstm 128 --obs 30 --actions 4 [--algo tgrl] [--iters 50]
 // --lengths takes a fixed length (T, the padded shape of the reference PyTorch figure) or
 // "tiger_door" for lengths drawn like trained Tiger Door episodes (7..11 steps, with some 100s).
+// --continuous: Box(--actions) in [-1, 1] with Gaussian teacher labels (the continuous learner with
+// its Shadow Hand network defaults; --lstm still applies); --window W samples windows of W steps.
+//   tgrl_bench update --continuous --actions 20 --obs 184 --lengths 100 --window 30 --batch 128
 // Prints the figure last: "ms_per_update <value>".
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <random>
@@ -15,7 +19,8 @@ int main(int argc, char** argv) {
   CLI::App app{"tgrl micro-benchmarks"};
   app.require_subcommand(1);
   auto* upd = app.add_subcommand("update", "ms per update of an algorithm on synthetic sequences");
-  int64_t batch = 32, lstm = 128, obs = 30, actions = 4, iters = 30, warmup = 3, threads = 1;
+  int64_t batch = 32, lstm = 128, obs = 30, actions = 4, iters = 30, warmup = 3, threads = 1, window = 0;
+  bool continuous = false;
   std::string lengths = "100", algo = "tgrl";
   std::vector<int64_t> image;
   upd->add_option("--batch", batch, "sequences per update");
@@ -23,7 +28,9 @@ int main(int argc, char** argv) {
   upd->add_option("--lstm", lstm, "LSTM size");
   upd->add_option("--obs", obs, "observation size (vector)");
   upd->add_option("--image", image, "C H W (image observations instead of --obs)")->expected(3);
-  upd->add_option("--actions", actions, "number of discrete actions");
+  upd->add_option("--actions", actions, "number of discrete actions (with --continuous: Box dimension)");
+  upd->add_flag("--continuous", continuous, "Box actions in [-1, 1] (the continuous learner)");
+  upd->add_option("--window", window, "sample windows of this many steps (0: whole episodes)");
   upd->add_option("--algo", algo, "algorithm name");
   upd->add_option("--iters", iters, "timed updates");
   upd->add_option("--threads", threads, "torch intra-op threads");
@@ -33,11 +40,19 @@ int main(int argc, char** argv) {
   tgrl::ObsSpec os{image.empty() ? std::vector<int64_t>{obs} : image};
   tgrl::ActionSpec as;
   as.n = actions;
+  if (continuous) {
+    as.kind = tgrl::ActionSpec::Kind::Box;
+    as.low.assign(actions, -1.f);
+    as.high.assign(actions, 1.f);
+  }
   YAML::Node cfg;
   cfg["name"] = algo;
   cfg["net"]["lstm"] = lstm;
   auto a = tgrl::make_algorithm({os, as, 0}, tgrl::ConfigReader(cfg, "bench"));
-  tgrl::ReplayBuffer buf(os.size(), 1, actions, {});
+  tgrl::ReplayConfig rc;
+  rc.window = window;
+  tgrl::ReplayBuffer buf(os.size(), as.stored_size(), as.dist_size(), rc);
+  std::normal_distribution<float> gauss(0, 0.3f);
   std::mt19937_64 rng(0);
   std::uniform_real_distribution<float> u(0, 1);
   auto len = [&]() -> int64_t {
@@ -51,9 +66,13 @@ int main(int argc, char** argv) {
     total_len += L;
     for (int64_t t = 0; t <= L; ++t) {
       for (int64_t i = 0; i < os.size(); ++i) ep.obs.push_back(u(rng));
-      for (int64_t k = 0; k < actions; ++k) ep.teacher.push_back(k == 0 ? 1.f : 0.f);
+      for (int64_t k = 0; k < as.dist_size(); ++k)
+        ep.teacher.push_back(continuous ? (k < actions ? std::clamp(gauss(rng), -1.f, 1.f) : 0.3f) : (k == 0 ? 1.f : 0.f));
       if (t < L) {
-        ep.actions.push_back(static_cast<float>(rng() % actions));
+        if (continuous)
+          for (int64_t k = 0; k < actions; ++k) ep.actions.push_back(2 * u(rng) - 1);
+        else
+          ep.actions.push_back(static_cast<float>(rng() % actions));
         ep.rewards.push_back(-2.f);
       }
     }
@@ -72,9 +91,9 @@ int main(int argc, char** argv) {
     sample_s += std::chrono::duration<double>(t1 - t0).count();
     update_s += std::chrono::duration<double>(t2 - t1).count();
   }
-  std::cout << "algo " << algo << " batch " << batch << " lengths " << lengths << " (mean "
-            << static_cast<double>(total_len) / 200 << ") lstm " << lstm << " obs " << os.size() << " threads "
-            << threads << "\n";
+  std::cout << "algo " << algo << (continuous ? " continuous" : "") << " batch " << batch << " lengths " << lengths
+            << " (mean " << static_cast<double>(total_len) / 200 << ") window " << window << " lstm " << lstm
+            << " obs " << os.size() << " actions " << actions << " threads " << threads << "\n";
   std::cout << "sample_ms " << 1000 * sample_s / iters << "\n";
   std::cout << "ms_per_update " << 1000 * update_s / iters << std::endl;
   return 0;

@@ -1,6 +1,7 @@
 // The algorithm registry: the one list of learners. A new one is a file plus a line here.
 #include <dlfcn.h>
 
+#include "guided_sac_continuous.hpp"
 #include "guided_sac_discrete.hpp"
 #include "tgrl_core/algorithm.hpp"
 
@@ -10,10 +11,13 @@ namespace {
 
 std::unique_ptr<Algorithm> make_guided(const std::string& name, const AlgorithmContext& ctx, ConfigReader& r,
                                        Guidance g) {
-  if (!ctx.action.discrete())
-    throw ConfigError(r.where("name") + ": '" + name + "' on continuous actions is not implemented yet");
-  auto cfg = DiscreteSacConfig::from(r);
-  return std::make_unique<GuidedSacDiscrete>(name, ctx, cfg, g);
+  if (ctx.action.discrete()) return std::make_unique<GuidedSacDiscrete>(name, ctx, DiscreteSacConfig::from(r), g);
+  auto cfg = ContinuousSacConfig::from(r);  // Box actions: SAC with the Shadow Hand defaults
+  try {
+    return std::make_unique<GuidedSacContinuous>(name, ctx, cfg, g);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(r.where("name") + ": '" + name + "': " + e.what());
+  }
 }
 
 std::unique_ptr<Algorithm> make_tgrl(const AlgorithmContext& ctx, ConfigReader& r) {

@@ -6,15 +6,7 @@ namespace tgrl {
 
 DiscreteSacConfig DiscreteSacConfig::from(ConfigReader& r) {
   DiscreteSacConfig c;
-  c.gamma = r.get_double("gamma", c.gamma, 0.0, 1.0);
-  c.tau = r.get_double("tau", c.tau, 0.0, 1.0);
-  c.lr = r.get_double("lr", c.lr, 0.0, 1.0);
-  c.entropy = r.get_double("entropy", c.entropy, 0.0, 100.0);
-  c.epsilon = r.get_double("epsilon", c.epsilon, 0.0, 1.0);
-  c.ce_clip = r.get_double("ce_clip", c.ce_clip, 0.0, 1000.0);
-  c.grad_clip = r.get_double("grad_clip", c.grad_clip, 0.0, 1e9);
-  c.soft_q = r.get_bool("soft_q", c.soft_q);
-  c.net = NetConfig::from(r.child("net"));
+  c.read(r);
   return c;
 }
 
@@ -61,25 +53,15 @@ torch::Tensor twin_min(const torch::Tensor& q, int64_t head, int64_t K) {
   return torch::min(q.narrow(1, head * K, K), q.narrow(1, (head + 1) * K, K));
 }
 
-void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s) {
-  ar.write(key, c10::IValue(s));
-}
-std::string read_string(torch::serialize::InputArchive& ar, const std::string& key) {
-  c10::IValue v;
-  ar.read(key, v);
-  return v.toStringRef();
-}
-
 }  // namespace
 
 GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& ctx, DiscreteSacConfig cfg,
                                      Guidance g)
-    : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), K_(ctx.action.n), lagrange_(g.lagrange) {
+    : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), K_(ctx.action.n), control_(g) {
   if (!ctx.action.discrete()) throw std::invalid_argument(name_ + ": needs a discrete action space");
-  using K = Guidance::Kind;
-  has_aux_ = g_.kind == K::Tgrl;
-  has_imitation_ = g_.kind == K::Tgrl || g_.kind == K::Fixed || g_.kind == K::TslRl;
-  has_reward_critic_ = g_.kind != K::TslRl && g_.kind != K::TslSupervised;
+  has_aux_ = g_.has_aux();
+  has_imitation_ = g_.has_imitation();
+  has_reward_critic_ = g_.has_reward_critic();
   torch::manual_seed(ctx.seed);
   pi_ = SeqNet(ctx.obs, K_, K_, cfg.net);
   std::vector<torch::Tensor> q_params;
@@ -103,17 +85,6 @@ GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& c
   }
   opt_pi_ = std::make_unique<torch::optim::Adam>(pi_->parameters(), torch::optim::AdamOptions(cfg.lr));
   if (!q_params.empty()) opt_q_ = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(cfg.lr));
-  if (g_.kind == K::Fixed) lagrange_.freeze(true);
-}
-
-double GuidedSacDiscrete::coef() const {
-  switch (g_.kind) {
-    case Guidance::Kind::Tgrl: return lagrange_.coef();
-    case Guidance::Kind::Fixed: return g_.fixed_coef;
-    case Guidance::Kind::TslRl:
-    case Guidance::Kind::TslSupervised: return 1.0;  // imitation only
-    default: return 0.0;
-  }
 }
 
 std::unique_ptr<Actor> GuidedSacDiscrete::make_actor(PolicyId which) {
@@ -253,7 +224,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     opt_aux_->step();
     loss_aux = l.item<double>();
 
-    if (g_.estimator == Guidance::Estimator::Buffer) {
+    if (control_.wants_buffer_estimate()) {
       // Proposition 3 on this batch, on the task-only heads of pi and pi_R.
       auto qcur = q_r.detach().index_select(0, cur);
       auto qm = twin_min(qcur, 2, K_).contiguous(), qa = twin_min(qcur, 4, K_).contiguous();
@@ -262,14 +233,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       diff = performance_difference(M, K_, b.weight.data(), b.gamma_t.data(), a64.data_ptr<int64_t>(),
                                     qm.data_ptr<float>(), pm.data_ptr<float>(), qa.data_ptr<float>(),
                                     pa.data_ptr<float>());
-      const double spread = y_rm.std().item<double>();
-      if (g_.lambda_per_update) {
-        ndiff = lagrange_.step(diff, spread);
-      } else {
-        iter_diff_sum_ += diff;
-        iter_spread_sum_ += spread;
-        ++iter_count_;
-      }
+      ndiff = control_.on_batch_estimate(diff, y_rm.std().item<double>());
     }
   }
 
@@ -288,82 +252,24 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
 }
 
 void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collected) {
-  if (g_.kind != Guidance::Kind::Tgrl) return;
-  if (g_.estimator == Guidance::Estimator::MonteCarlo) {
-    // Fresh rollouts of both policies: the episodes just collected (half pi, half pi_R).
-    double sm = 0, sa = 0, s2 = 0, s1 = 0;
-    int nm = 0, na = 0;
-    for (const Episode* e : collected) {
-      const double r = e->total_return();
-      (e->policy == PolicyId::Aux ? (sa += r, ++na) : (sm += r, ++nm));
-      s1 += r;
-      s2 += r * r;
-    }
-    if (nm == 0 || na == 0) return;
-    const double n = nm + na, mean = s1 / n;
-    lagrange_.step(sm / nm - sa / na, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
-  } else if (!g_.lambda_per_update && iter_count_ > 0) {
-    lagrange_.step(iter_diff_sum_ / iter_count_, iter_spread_sum_ / iter_count_);
-    iter_diff_sum_ = iter_spread_sum_ = 0;
-    iter_count_ = 0;
-  }
+  control_.end_iteration(collected);
 }
 
-std::vector<std::pair<const char*, SeqNet*>> GuidedSacDiscrete::modules() {
+ModuleList GuidedSacDiscrete::modules() {
   return {{"pi", &pi_}, {"pi_aux", &pi_aux_}, {"q_r", &q_r_}, {"q_r_tgt", &q_r_tgt_}, {"q_i", &q_i_}, {"q_i_tgt", &q_i_tgt_}};
 }
 
-std::vector<std::pair<const char*, std::unique_ptr<torch::optim::Adam>*>> GuidedSacDiscrete::optimizers() {
+OptimizerList GuidedSacDiscrete::optimizers() {
   return {{"opt_pi", &opt_pi_}, {"opt_aux", &opt_aux_}, {"opt_q", &opt_q_}};
 }
 
 std::string GuidedSacDiscrete::save_state() const {
   auto* self = const_cast<GuidedSacDiscrete*>(this);  // the lists hand out pointers; nothing is modified
-  torch::serialize::OutputArchive ar;
-  for (auto& [key, m] : self->modules()) {
-    if (!*m) continue;
-    torch::serialize::OutputArchive sub;
-    (*m)->save(sub);
-    ar.write(key, sub);
-  }
-  for (auto& [key, o] : self->optimizers()) {
-    if (!*o) continue;
-    torch::serialize::OutputArchive sub;
-    (*o)->save(sub);
-    ar.write(key, sub);
-  }
-  std::ostringstream misc;
-  misc.precision(17);
-  misc << updates_ << ' ' << iter_diff_sum_ << ' ' << iter_spread_sum_ << ' ' << iter_count_;
-  write_string(ar, "lagrange", lagrange_.serialize());
-  write_string(ar, "misc", misc.str());
-  write_string(ar, "name", name_);
-  std::ostringstream os;
-  ar.save_to(os);
-  return os.str();
+  return save_guided_state(self->modules(), self->optimizers(), control_, updates_, name_);
 }
 
 void GuidedSacDiscrete::load_state(const std::string& bytes) {
-  torch::serialize::InputArchive ar;
-  std::istringstream is(bytes);
-  ar.load_from(is);
-  if (read_string(ar, "name") != name_)
-    throw std::runtime_error("checkpoint holds algorithm '" + read_string(ar, "name") + "', config says '" + name_ + "'");
-  for (auto& [key, m] : modules()) {
-    if (!*m) continue;
-    torch::serialize::InputArchive sub;
-    ar.read(key, sub);
-    (*m)->load(sub);
-  }
-  for (auto& [key, o] : optimizers()) {
-    if (!*o) continue;
-    torch::serialize::InputArchive sub;
-    ar.read(key, sub);
-    (*o)->load(sub);
-  }
-  lagrange_.deserialize(read_string(ar, "lagrange"));
-  std::istringstream misc(read_string(ar, "misc"));
-  misc >> updates_ >> iter_diff_sum_ >> iter_spread_sum_ >> iter_count_;
+  load_guided_state(bytes, modules(), optimizers(), control_, updates_, name_);
 }
 
 void GuidedSacDiscrete::save_policy(const std::string& path) const {

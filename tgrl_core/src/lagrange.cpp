@@ -28,6 +28,13 @@ double performance_difference(int64_t n, int64_t K, const float* weight, const f
   return d;
 }
 
+double performance_difference(int64_t n, const float* weight, const float* gamma_t, const float* adv_main,
+                              const float* adv_aux) {
+  double d = 0.0;
+  for (int64_t i = 0; i < n; ++i) d += double(weight[i]) * gamma_t[i] * (double(adv_aux[i]) - adv_main[i]);
+  return d;
+}
+
 LagrangeMultiplier::LagrangeMultiplier(LagrangeConfig cfg) : cfg_(cfg), lambda_(cfg.lambda_init) {
   if (!(cfg.alpha > 0) || !(cfg.lambda_init >= 0) || !(cfg.mu >= 0) ||
       !(cfg.scale_decay >= 0 && cfg.scale_decay < 1))

@@ -2,8 +2,8 @@
 
 namespace tgrl {
 
-NetConfig NetConfig::from(ConfigReader r) {
-  NetConfig c;
+NetConfig NetConfig::from(ConfigReader r, NetConfig defaults) {
+  NetConfig c = std::move(defaults);
   c.recurrent = r.get_bool("recurrent", c.recurrent);
   c.lstm = r.get_int("lstm", c.lstm, 1, 4096);
   c.obs_embed = r.get_int("obs_embed", c.obs_embed, 1, 4096);
@@ -13,7 +13,7 @@ NetConfig NetConfig::from(ConfigReader r) {
   return c;
 }
 
-SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg)
+SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in)
     : image_(obs.is_image()), recurrent_(cfg.recurrent), lstm_size_(cfg.lstm) {
   int64_t feat = obs.size();
   if (image_) {
@@ -34,6 +34,7 @@ SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const
         "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(cfg.obs_embed + cfg.action_embed, cfg.lstm)));
     head_in += cfg.lstm;
   }
+  head_in += extra_in;
   mlp_ = register_module("mlp", torch::nn::Sequential());
   for (auto h : cfg.mlp) {
     mlp_->push_back(torch::nn::Linear(head_in, h));
@@ -47,10 +48,17 @@ torch::Tensor SeqNetImpl::encode_conv(const torch::Tensor& obs) {
   return image_ ? conv_->forward(obs) : obs.reshape({obs.size(0), -1});
 }
 
-torch::Tensor SeqNetImpl::head(const torch::Tensor& rnn_out, const torch::Tensor& feat) {
+torch::Tensor SeqNetImpl::head_input(const torch::Tensor& rnn_out, const torch::Tensor& feat) {
   auto cur = torch::relu(cur_fc_->forward(feat));
-  auto x = rnn_out.defined() ? torch::cat({rnn_out, cur}, 1) : cur;
-  return mlp_->forward(x);
+  return rnn_out.defined() ? torch::cat({rnn_out, cur}, 1) : cur;
+}
+
+torch::Tensor SeqNetImpl::head(const torch::Tensor& rnn_out, const torch::Tensor& feat) {
+  return mlp_->forward(head_input(rnn_out, feat));
+}
+
+torch::Tensor SeqNetImpl::head_with(const torch::Tensor& trunk_rows, const torch::Tensor& extra) {
+  return mlp_->forward(extra.defined() ? torch::cat({trunk_rows, extra}, 1) : trunk_rows);
 }
 
 // LSTM over a packed (time-major, longest-first) batch with our own loop: libtorch 1.13's
@@ -85,11 +93,13 @@ torch::Tensor SeqNetImpl::packed_lstm(const torch::Tensor& x, const torch::Tenso
   return torch::cat(outs, 0);
 }
 
-torch::Tensor SeqNetImpl::forward(const PackedInput& in) {
+torch::Tensor SeqNetImpl::forward(const PackedInput& in) { return mlp_->forward(trunk(in)); }
+
+torch::Tensor SeqNetImpl::trunk(const PackedInput& in) {
   auto feat = encode_conv(in.obs);
-  if (!recurrent_) return head(torch::Tensor(), feat);
+  if (!recurrent_) return head_input(torch::Tensor(), feat);
   auto x = torch::cat({torch::relu(act_fc_->forward(in.prev_action)), torch::relu(obs_fc_->forward(feat))}, 1);
-  return head(packed_lstm(x, in.batch_sizes), feat);
+  return head_input(packed_lstm(x, in.batch_sizes), feat);
 }
 
 std::tuple<torch::Tensor, torch::Tensor> SeqNetImpl::initial_state() const {

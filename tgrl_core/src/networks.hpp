@@ -1,7 +1,8 @@
 // Networks (private header: includes torch). The paper's recurrent actor/critic:
 //   x_t = [fc_a(a_{t-1}), enc(o_t)] -> LSTM -> [h_t, enc_cur(o_t)] -> MLP -> output
 // enc is an FC embedding for vectors or a small CNN (8-16-32 channels, kernel 2, stride 2) for
-// images; a feed-forward variant drops the LSTM and the action input.
+// images; a feed-forward variant drops the LSTM and the action input. A critic of continuous
+// actions takes the action as an `extra` input of the MLP head: [h_t, enc_cur(o_t), a_t] -> MLP.
 #pragma once
 #include <torch/torch.h>
 
@@ -19,7 +20,9 @@ struct NetConfig {
   int64_t obs_embed = 16;
   int64_t action_embed = 16;
   std::vector<int64_t> mlp{128, 128};
-  static NetConfig from(ConfigReader r);
+  static NetConfig from(ConfigReader r) { return from(std::move(r), NetConfig{}); }
+  /// Reads the keys with `defaults` for the absent ones.
+  static NetConfig from(ConfigReader r, NetConfig defaults);
 };
 
 /// Packed inputs of a SequenceBatch as tensors (built once per update, shared by all networks).
@@ -31,9 +34,14 @@ struct PackedInput {
 
 class SeqNetImpl : public torch::nn::Module {
  public:
-  SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg);
-  /// Whole packed batch -> [N, out], zero initial state, no compute on padding.
+  /// `extra_in` > 0: the MLP head also takes that many extra inputs (see head_with).
+  SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in = 0);
+  /// Whole packed batch -> [N, out], zero initial state, no compute on padding (no extra input).
   torch::Tensor forward(const PackedInput& in);
+  /// The MLP head's history input [h_t, enc_cur(o_t)] for every position: [N, F].
+  torch::Tensor trunk(const PackedInput& in);
+  /// The MLP head on trunk rows and the extra input: [R, F] x [R, extra_in] -> [R, out].
+  torch::Tensor head_with(const torch::Tensor& trunk_rows, const torch::Tensor& extra);
   /// One step for acting: obs [1, ...], prev_action [1, A]; `state` is updated in place.
   torch::Tensor step(const torch::Tensor& obs, const torch::Tensor& prev_action,
                      std::tuple<torch::Tensor, torch::Tensor>& state);
@@ -42,6 +50,7 @@ class SeqNetImpl : public torch::nn::Module {
  private:
   torch::Tensor encode_conv(const torch::Tensor& obs);
   torch::Tensor packed_lstm(const torch::Tensor& x, const torch::Tensor& batch_sizes);
+  torch::Tensor head_input(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
   torch::Tensor head(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
   bool image_, recurrent_;
   int64_t lstm_size_;

@@ -60,12 +60,18 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
     ep.teacher.insert(ep.teacher.end(), d.begin(), d.end());
     return d;
   };
-  int64_t agree = 0;
+  double agree = 0;
   for (;;) {
     ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
     Vec d = label(o);
     Vec a = actor.act(o.student, deterministic, rng);
-    if (agreement && env.action_spec().discrete()) agree += (argmax(actor.last_distribution()) == argmax(d));
+    if (agreement && env.action_spec().discrete()) {
+      agree += (argmax(actor.last_distribution()) == argmax(d));
+    } else if (agreement) {  // Box: mean |a - teacher mean| over the dimensions (env units)
+      double s = 0;
+      for (size_t i = 0; i < a.size(); ++i) s += std::abs(a[i] - d[i]);
+      agree += s / static_cast<double>(a.size());
+    }
     StepResult r = env.step(a);
     ep.actions.insert(ep.actions.end(), a.begin(), a.end());
     ep.rewards.push_back(static_cast<float>(r.reward));
@@ -79,7 +85,7 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
       break;
     }
   }
-  if (agreement) *agreement = static_cast<double>(agree) / static_cast<double>(ep.length());
+  if (agreement) *agreement = agree / static_cast<double>(ep.length());
   return ep;
 }
 

@@ -14,6 +14,10 @@ namespace tgrl {
 double performance_difference(int64_t n, int64_t K, const float* weight, const float* gamma_t,
                               const int64_t* action, const float* q_main, const float* pi_main,
                               const float* q_aux, const float* pi_aux);
+/// The same sum from per-tuple advantage estimates (continuous actions: A_p(s,a) = Q^p(s,a) minus
+/// a sampled estimate of V^p(s)): sum_i weight_i gamma_t_i (adv_aux_i - adv_main_i).
+double performance_difference(int64_t n, const float* weight, const float* gamma_t, const float* adv_main,
+                              const float* adv_aux);
 
 struct LagrangeConfig {
   double alpha = 3.0;        // upper bound of c = alpha / (1 + lambda)

@@ -39,7 +39,9 @@ struct EvalResult {
   double success_rate = 0, mean_return = 0, mean_length = 0;
   int64_t episodes = 0;
   std::vector<std::pair<std::string, double>> info;  // averaged Env::episode_info()
-  double agreement = 0;  // fraction of steps where argmax pi == argmax teacher (discrete)
+  /// Discrete: fraction of steps where argmax pi == argmax teacher. Box: mean over steps and
+  /// dimensions of |a_pi - teacher mean| (env units; lower is closer).
+  double agreement = 0;
 };
 
 /// Runs one episode with `actor`, labelling every visited step with the teacher (if any).

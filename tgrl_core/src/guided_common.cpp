@@ -1,0 +1,136 @@
+#include "guided_common.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace tgrl {
+
+void SacCommonConfig::read(ConfigReader& r) {
+  gamma = r.get_double("gamma", gamma, 0.0, 1.0);
+  tau = r.get_double("tau", tau, 0.0, 1.0);
+  lr = r.get_double("lr", lr, 0.0, 1.0);
+  entropy = r.get_double("entropy", entropy, 0.0, 100.0);
+  epsilon = r.get_double("epsilon", epsilon, 0.0, 1.0);
+  ce_clip = r.get_double("ce_clip", ce_clip, 0.0, 1000.0);
+  grad_clip = r.get_double("grad_clip", grad_clip, 0.0, 1e9);
+  soft_q = r.get_bool("soft_q", soft_q);
+  net = NetConfig::from(r.child("net"), net);
+}
+
+GuidanceControl::GuidanceControl(const Guidance& g) : g_(g), lagrange_(g.lagrange) {
+  if (g_.kind == Guidance::Kind::Fixed) lagrange_.freeze(true);
+}
+
+double GuidanceControl::coef() const {
+  switch (g_.kind) {
+    case Guidance::Kind::Tgrl: return lagrange_.coef();
+    case Guidance::Kind::Fixed: return g_.fixed_coef;
+    case Guidance::Kind::TslRl:
+    case Guidance::Kind::TslSupervised: return 1.0;  // imitation only
+    default: return 0.0;
+  }
+}
+
+double GuidanceControl::on_batch_estimate(double diff, double spread) {
+  if (g_.lambda_per_update) return lagrange_.step(diff, spread);
+  iter_diff_sum += diff;
+  iter_spread_sum += spread;
+  ++iter_count;
+  return 0.0;
+}
+
+void GuidanceControl::end_iteration(const std::vector<const Episode*>& collected) {
+  if (g_.kind != Guidance::Kind::Tgrl) return;
+  if (g_.estimator == Guidance::Estimator::MonteCarlo) {
+    // Fresh rollouts of both policies: the episodes just collected (half pi, half pi_R).
+    double sm = 0, sa = 0, s2 = 0, s1 = 0;
+    int nm = 0, na = 0;
+    for (const Episode* e : collected) {
+      const double r = e->total_return();
+      (e->policy == PolicyId::Aux ? (sa += r, ++na) : (sm += r, ++nm));
+      s1 += r;
+      s2 += r * r;
+    }
+    if (nm == 0 || na == 0) return;
+    const double n = nm + na, mean = s1 / n;
+    lagrange_.step(sm / nm - sa / na, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
+  } else if (!g_.lambda_per_update && iter_count > 0) {
+    lagrange_.step(iter_diff_sum / iter_count, iter_spread_sum / iter_count);
+    iter_diff_sum = iter_spread_sum = 0;
+    iter_count = 0;
+  }
+}
+
+void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s) {
+  ar.write(key, c10::IValue(s));
+}
+
+std::string read_string(torch::serialize::InputArchive& ar, const std::string& key) {
+  c10::IValue v;
+  ar.read(key, v);
+  return v.toStringRef();
+}
+
+std::string save_guided_state(const ModuleList& modules, const OptimizerList& optimizers,
+                              const GuidanceControl& control, int64_t updates, const std::string& name,
+                              const TensorList& extra) {
+  torch::serialize::OutputArchive ar;
+  for (auto& [key, t] : extra) ar.write(key, *t);
+  for (auto& [key, m] : modules) {
+    if (!*m) continue;
+    torch::serialize::OutputArchive sub;
+    (*m)->save(sub);
+    ar.write(key, sub);
+  }
+  for (auto& [key, o] : optimizers) {
+    if (!*o) continue;
+    torch::serialize::OutputArchive sub;
+    (*o)->save(sub);
+    ar.write(key, sub);
+  }
+  std::ostringstream misc;
+  misc.precision(17);
+  misc << updates << ' ' << control.iter_diff_sum << ' ' << control.iter_spread_sum << ' ' << control.iter_count;
+  write_string(ar, "lagrange", control.serialize_lagrange());
+  write_string(ar, "misc", misc.str());
+  write_string(ar, "name", name);
+  std::ostringstream os;
+  ar.save_to(os);
+  return os.str();
+}
+
+void load_guided_state(const std::string& bytes, const ModuleList& modules, const OptimizerList& optimizers,
+                       GuidanceControl& control, int64_t& updates, const std::string& name,
+                       const TensorList& extra) {
+  torch::serialize::InputArchive ar;
+  std::istringstream is(bytes);
+  ar.load_from(is);
+  if (read_string(ar, "name") != name)
+    throw std::runtime_error("checkpoint holds algorithm '" + read_string(ar, "name") + "', config says '" + name + "'");
+  for (auto& [key, t] : extra) ar.read(key, *t);
+  for (auto& [key, m] : modules) {
+    if (!*m) continue;
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    (*m)->load(sub);
+  }
+  for (auto& [key, o] : optimizers) {
+    if (!*o) continue;
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    (*o)->load(sub);
+  }
+  control.deserialize_lagrange(read_string(ar, "lagrange"));
+  std::istringstream misc(read_string(ar, "misc"));
+  misc >> updates >> control.iter_diff_sum >> control.iter_spread_sum >> control.iter_count;
+}
+
+void optimize(torch::optim::Adam& opt, const torch::Tensor& loss, const std::vector<torch::Tensor>& params,
+              double grad_clip) {
+  opt.zero_grad();
+  loss.backward();
+  if (grad_clip > 0) torch::nn::utils::clip_grad_norm_(params, grad_clip);
+  opt.step();
+}
+
+}  // namespace tgrl

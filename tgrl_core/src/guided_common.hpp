@@ -1,0 +1,95 @@
+// What the guided soft actor-critics (discrete and continuous) share (private header: torch):
+// the guidance kinds, the shared SAC keys, the balancing coefficient with its dual-step
+// bookkeeping, and the checkpoint format of a set of networks and optimizers.
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "networks.hpp"
+#include "tgrl_core/config.hpp"
+#include "tgrl_core/lagrange.hpp"
+#include "tgrl_core/replay_buffer.hpp"
+
+namespace tgrl {
+
+/// How the main actor balances reward and teacher.
+struct Guidance {
+  enum class Kind { RewardOnly, Tgrl, Fixed, TslRl, TslSupervised } kind = Kind::Tgrl;
+  double fixed_coef = 0.0;
+  LagrangeConfig lagrange;
+  enum class Estimator { Buffer, MonteCarlo } estimator = Estimator::Buffer;
+  bool lambda_per_update = true;  // false: one dual step per iteration (Algorithm 1 literally)
+  bool has_aux() const { return kind == Kind::Tgrl; }
+  /// Q_I critic and imitation reward in the actor's objective.
+  bool has_imitation() const { return kind == Kind::Tgrl || kind == Kind::Fixed || kind == Kind::TslRl; }
+  bool has_reward_critic() const { return kind != Kind::TslRl && kind != Kind::TslSupervised; }
+  bool needs_teacher() const { return has_imitation() || kind == Kind::TslSupervised; }
+};
+
+/// The keys every guided SAC reads from the `algo:` section; each learner sets its own defaults.
+struct SacCommonConfig {
+  double gamma = 0.9;
+  double tau = 0.005;
+  double lr = 3e-4;
+  double entropy = 1.0;   // fixed entropy weight beta
+  double epsilon = 0.1;   // uniform-random action probability while collecting
+  double ce_clip = 18.0;  // log pi_bar clipped to [-ce_clip, ce_clip]
+  double grad_clip = 0.0; // max gradient norm (0: off)
+  bool soft_q = false;    // entropy bonus inside the Q_R target (SAC's soft values)
+  NetConfig net;
+  /// Reads the keys above (the current values are the defaults); `net` from the `net:` child.
+  void read(ConfigReader& r);
+};
+
+/// The balancing coefficient c, the multiplier lambda and the dual-step bookkeeping.
+class GuidanceControl {
+ public:
+  explicit GuidanceControl(const Guidance& g);
+  const Guidance& guidance() const { return g_; }
+  double coef() const;
+  double lambda() const { return g_.kind == Guidance::Kind::Tgrl ? lagrange_.lambda() : 0.0; }
+  /// True when each update must estimate D on its batch (TGRL with the Proposition 3 estimator).
+  bool wants_buffer_estimate() const { return g_.has_aux() && g_.estimator == Guidance::Estimator::Buffer; }
+  /// One batch's Proposition 3 estimate `diff` and the spread of its task-value targets: a dual
+  /// step now (per update) or accumulated for end_iteration. Returns the normalized D applied (0
+  /// when accumulated).
+  double on_batch_estimate(double diff, double spread);
+  /// Per-iteration dual step: Monte-Carlo (the episodes just collected, half pi, half pi_R), or
+  /// the accumulated buffer estimates when stepping once per iteration.
+  void end_iteration(const std::vector<const Episode*>& collected);
+  /// Checkpoint strings ("lagrange" and the dual accumulators).
+  std::string serialize_lagrange() const { return lagrange_.serialize(); }
+  void deserialize_lagrange(const std::string& s) { lagrange_.deserialize(s); }
+  double iter_diff_sum = 0, iter_spread_sum = 0;  // per-iteration dual step accumulators
+  int64_t iter_count = 0;
+
+ private:
+  Guidance g_;
+  LagrangeMultiplier lagrange_;
+};
+
+using ModuleList = std::vector<std::pair<const char*, SeqNet*>>;
+using OptimizerList = std::vector<std::pair<const char*, std::unique_ptr<torch::optim::Adam>*>>;
+using TensorList = std::vector<std::pair<const char*, torch::Tensor*>>;
+
+/// Every present network and optimizer by key, the dual state, the update counter, the
+/// algorithm's name and any `extra` tensors (e.g. a generator state), as bytes (null entries are
+/// skipped).
+std::string save_guided_state(const ModuleList& modules, const OptimizerList& optimizers,
+                              const GuidanceControl& control, int64_t updates, const std::string& name,
+                              const TensorList& extra = {});
+/// The inverse; refuses a checkpoint of another algorithm.
+void load_guided_state(const std::string& bytes, const ModuleList& modules, const OptimizerList& optimizers,
+                       GuidanceControl& control, int64_t& updates, const std::string& name,
+                       const TensorList& extra = {});
+
+void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s);
+std::string read_string(torch::serialize::InputArchive& ar, const std::string& key);
+
+/// Adam on `params` with the learner's rate; backward, optional gradient clipping and the step.
+void optimize(torch::optim::Adam& opt, const torch::Tensor& loss, const std::vector<torch::Tensor>& params,
+              double grad_clip);
+
+}  // namespace tgrl
