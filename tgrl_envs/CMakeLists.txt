@@ -4,6 +4,7 @@ add_library(tgrl_envs STATIC
   src/tiger_door.cpp
   src/png.cpp
   src/hand_model.cpp
+  src/hand_pen.cpp
 )
 target_include_directories(tgrl_envs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tgrl_envs PUBLIC tgrl_core_base PNG::PNG mujoco::mujoco urdfdom::urdfdom_model)

@@ -18,3 +18,7 @@ target_link_libraries(tgrl_hand_mjcf tgrl_envs CLI11::CLI11)
 
 add_executable(tgrl_bench_mujoco tgrl_bench_mujoco.cpp)
 target_link_libraries(tgrl_bench_mujoco tgrl_envs CLI11::CLI11)
+
+# hand_pen env control steps/s vs raw mj_step x substeps on the same model (ratio printed last)
+add_executable(tgrl_bench_env tgrl_bench_env.cpp)
+target_link_libraries(tgrl_bench_env tgrl_envs CLI11::CLI11)

@@ -1,6 +1,7 @@
 // The one list of environments and teachers. Adding one is a factory line here.
 #include "tgrl_envs/registry.hpp"
 
+#include "tgrl_envs/hand_pen.hpp"
 #include "tgrl_envs/tiger_door.hpp"
 
 namespace tgrl::envs {
@@ -11,6 +12,7 @@ const EnvRegistry& env_registry() {
     r.add("tiger_door", [](ConfigReader& c) {
       return std::make_unique<TigerDoor>(TigerDoorConfig::from(c));
     });
+    r.add("hand_pen", [](ConfigReader& c) { return std::make_unique<HandPen>(HandPenConfig::from(c)); });
     return r;
   }();
   return reg;
