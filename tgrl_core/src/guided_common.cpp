@@ -61,6 +61,47 @@ void GuidanceControl::end_iteration(const std::vector<const Episode*>& collected
   }
 }
 
+void GuidedNetworks::build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
+                           int64_t pi_out, int64_t head_width, int64_t critic_extra) {
+  pi = SeqNet(obs, action_in, pi_out, net);
+  if (g.has_reward_critic()) {
+    // heads: [soft Q^pi x2 (actors)] + for TGRL [task-only Q^pi x2, task-only Q^pi_R x2] (estimator)
+    const int64_t out = (g.has_aux() ? 6 : 2) * head_width;
+    q_r = SeqNet(obs, action_in, out, net, critic_extra);
+    q_r_tgt = SeqNet(obs, action_in, out, net, critic_extra);
+    hard_update(*q_r_tgt, *q_r);
+    for (auto& p : q_r->parameters()) q_params.push_back(p);
+  }
+  if (g.has_imitation()) {
+    q_i = SeqNet(obs, action_in, 2 * head_width, net, critic_extra);
+    q_i_tgt = SeqNet(obs, action_in, 2 * head_width, net, critic_extra);
+    hard_update(*q_i_tgt, *q_i);
+    for (auto& p : q_i->parameters()) q_params.push_back(p);
+  }
+  if (g.has_aux()) {
+    pi_aux = SeqNet(obs, action_in, pi_out, net);
+    opt_aux = std::make_unique<torch::optim::Adam>(pi_aux->parameters(), torch::optim::AdamOptions(lr));
+  }
+  opt_pi = std::make_unique<torch::optim::Adam>(pi->parameters(), torch::optim::AdamOptions(lr));
+  if (!q_params.empty()) opt_q = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(lr));
+}
+
+ModuleList GuidedNetworks::modules() {
+  return {{"pi", &pi}, {"pi_aux", &pi_aux}, {"q_r", &q_r}, {"q_r_tgt", &q_r_tgt}, {"q_i", &q_i}, {"q_i_tgt", &q_i_tgt}};
+}
+
+OptimizerList GuidedNetworks::optimizers() { return {{"opt_pi", &opt_pi}, {"opt_aux", &opt_aux}, {"opt_q", &opt_q}}; }
+
+PackedInput packed_input(const SequenceBatch& b, const ObsSpec& obs, torch::Tensor prev_action) {
+  std::vector<int64_t> shape{b.num_positions()};
+  for (auto s : obs.shape) shape.push_back(s);
+  PackedInput in;
+  in.obs = to_tensor(b.obs, shape);
+  in.prev_action = std::move(prev_action);
+  in.batch_sizes = torch::tensor(b.batch_sizes, torch::kLong);
+  return in;
+}
+
 void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s) {
   ar.write(key, c10::IValue(s));
 }

@@ -74,6 +74,24 @@ using ModuleList = std::vector<std::pair<const char*, SeqNet*>>;
 using OptimizerList = std::vector<std::pair<const char*, std::unique_ptr<torch::optim::Adam>*>>;
 using TensorList = std::vector<std::pair<const char*, torch::Tensor*>>;
 
+/// The networks and optimizers of a guided learner; which exist depends on the guidance kind.
+struct GuidedNetworks {
+  SeqNet pi{nullptr}, pi_aux{nullptr}, q_r{nullptr}, q_r_tgt{nullptr}, q_i{nullptr}, q_i_tgt{nullptr};
+  std::unique_ptr<torch::optim::Adam> opt_pi, opt_aux, opt_q;
+  std::vector<torch::Tensor> q_params;  // Q_R's then Q_I's (one Adam)
+  /// Creates, in this order (so a seed gives the same weights): pi (out `pi_out`); Q_R and its
+  /// target ((6 with pi_R, else 2) x head_width outputs); Q_I and its target (2 x head_width);
+  /// pi_R; and the Adams. Every net takes `action_in` previous-action inputs; critics take
+  /// `critic_extra` extra head inputs (the action, for continuous critics).
+  void build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
+             int64_t pi_out, int64_t head_width, int64_t critic_extra);
+  ModuleList modules();
+  OptimizerList optimizers();
+};
+
+/// Packed tensors of a batch: observations shaped as `obs`, the given previous-action input.
+PackedInput packed_input(const SequenceBatch& b, const ObsSpec& obs, torch::Tensor prev_action);
+
 /// Every present network and optimizer by key, the dual state, the update counter, the
 /// algorithm's name and any `extra` tensors (e.g. a generator state), as bytes (null entries are
 /// skipped).

@@ -196,45 +196,19 @@ GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContex
     : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), scale_(ctx.action), n_(ctx.action.n),
       gen_(at::detail::createCPUGenerator(ctx.seed)), control_(g) {
   torch::manual_seed(ctx.seed);
-  pi_ = SeqNet(ctx.obs, n_, 2 * n_, cfg.net);
-  if (g_.has_reward_critic()) {
-    // heads: [soft Q^pi x2 (actors)] + for TGRL [task-only Q^pi x2, task-only Q^pi_R x2] (estimator)
-    const int64_t heads = g_.has_aux() ? 6 : 2;
-    q_r_ = SeqNet(ctx.obs, n_, heads, cfg.net, n_);
-    q_r_tgt_ = SeqNet(ctx.obs, n_, heads, cfg.net, n_);
-    hard_update(*q_r_tgt_, *q_r_);
-    for (auto& p : q_r_->parameters()) q_params_.push_back(p);
-  }
-  if (g_.has_imitation()) {
-    q_i_ = SeqNet(ctx.obs, n_, 2, cfg.net, n_);
-    q_i_tgt_ = SeqNet(ctx.obs, n_, 2, cfg.net, n_);
-    hard_update(*q_i_tgt_, *q_i_);
-    for (auto& p : q_i_->parameters()) q_params_.push_back(p);
-  }
-  if (g_.has_aux()) {
-    pi_aux_ = SeqNet(ctx.obs, n_, 2 * n_, cfg.net);
-    opt_aux_ = std::make_unique<torch::optim::Adam>(pi_aux_->parameters(), torch::optim::AdamOptions(cfg.lr));
-  }
-  opt_pi_ = std::make_unique<torch::optim::Adam>(pi_->parameters(), torch::optim::AdamOptions(cfg.lr));
-  if (!q_params_.empty()) opt_q_ = std::make_unique<torch::optim::Adam>(q_params_, torch::optim::AdamOptions(cfg.lr));
+  nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_);
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {
   if (which == PolicyId::Aux && !g_.has_aux()) throw std::logic_error(name_ + " has no auxiliary policy");
-  return std::make_unique<SquashedGaussianActor>(which == PolicyId::Aux ? pi_aux_ : pi_, ctx_.obs.size(), ctx_.action,
+  return std::make_unique<SquashedGaussianActor>(which == PolicyId::Aux ? nets_.pi_aux : nets_.pi, ctx_.obs.size(), ctx_.action,
                                                  cfg_.log_std_min, cfg_.log_std_max, cfg_.epsilon);
 }
 
 PackedInput GuidedSacContinuous::to_input(const SequenceBatch& b) const {
   const int64_t N = b.num_positions();
-  std::vector<int64_t> shape{N};
-  for (auto s : ctx_.obs.shape) shape.push_back(s);
-  PackedInput in;
-  in.obs = to_tensor(b.obs, shape);
   auto prev = ((to_tensor(b.prev_action, {N, n_}) - scale_.mid_t) / scale_.half_t).clamp(-1.0, 1.0);
-  in.prev_action = prev * to_tensor(b.has_prev, {N, 1});
-  in.batch_sizes = torch::tensor(b.batch_sizes, torch::kLong);
-  return in;
+  return packed_input(b, ctx_.obs, prev * to_tensor(b.has_prev, {N, 1}));
 }
 
 GuidedSacContinuous::Sample GuidedSacContinuous::sample(SeqNet& net, const PackedInput& in) {
@@ -277,7 +251,7 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
 
   if (g_.kind == Guidance::Kind::TslSupervised) {
     // Forward KL(teacher || pi) per dimension in pre-tanh coordinates.
-    auto out = pi_->forward(in).index_select(0, cur);
+    auto out = nets_.pi->forward(in).index_select(0, cur);
     auto mu = out.narrow(1, 0, n_), log_std = out.narrow(1, n_, n_).clamp(cfg_.log_std_min, cfg_.log_std_max);
     auto m = t_mean.index_select(0, cur).clamp(-0.999, 0.999);
     auto mt = torch::atanh(m);
@@ -286,15 +260,15 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
     auto var = (2.0 * log_std).exp();
     auto kl = log_std - st_.log() + (st_ * st_ + (mt - mu).pow(2)) / (2.0 * var) - 0.5;
     auto loss = kl.mean(1).mean();
-    optimize(*opt_pi_, loss, pi_->parameters(), cfg_.grad_clip);
+    optimize(*nets_.opt_pi, loss, nets_.pi->parameters(), cfg_.grad_clip);
     ++updates_;
     st.emplace_back("loss_pi", loss.item<double>());
     st.emplace_back("policy_std", log_std.exp().mean().item<double>());
     return st;
   }
 
-  Sample sp = sample(pi_, in), sa;
-  if (g_.has_aux()) sa = sample(pi_aux_, in);
+  Sample sp = sample(nets_.pi, in), sa;
+  if (g_.has_aux()) sa = sample(nets_.pi_aux, in);
   const auto x_c = sp.x.index_select(0, cur), logp_c = sp.logp.index_select(0, cur);
 
   // ---- critic forward passes and targets (actions of pi at h', from this update's sample)
@@ -303,43 +277,36 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
     torch::NoGradGuard ng;
     const auto xn = sp.x.index_select(0, nxt), logpn = sp.logp.index_select(0, nxt);
     if (g_.has_reward_critic()) {
-      auto ft = q_r_tgt_->trunk(in).index_select(0, nxt);
-      auto qt = q_r_tgt_->head_with(ft, xn);
+      auto ft = nets_.q_r_tgt->trunk(in).index_select(0, nxt);
+      auto qt = nets_.q_r_tgt->head_with(ft, xn);
       y_r = rew + not_done * (twin(qt, 0) - beta_q * logpn);
       if (g_.has_aux()) {
         // Task values without the entropy bonus, for the estimator (as the discrete learner).
         y_rm = rew + not_done * twin(qt, 1);
-        y_ra = rew + not_done * twin(q_r_tgt_->head_with(ft, sa.x.index_select(0, nxt)), 2);
+        y_ra = rew + not_done * twin(nets_.q_r_tgt->head_with(ft, sa.x.index_select(0, nxt)), 2);
       }
     }
     if (g_.has_imitation()) {
-      auto qt = q_i_tgt_->head_with(q_i_tgt_->trunk(in).index_select(0, nxt), xn);
+      auto qt = nets_.q_i_tgt->head_with(nets_.q_i_tgt->trunk(in).index_select(0, nxt), xn);
       y_i = not_done * (log_teacher(xn, nxt) + twin(qt, 0));
     }
   }
-  torch::Tensor critic_loss = torch::zeros({});
-  if (g_.has_reward_critic()) {
-    f_r = q_r_->trunk(in).index_select(0, cur);
-    q_r_sa = q_r_->head_with(f_r, act);
-    for (int64_t h = 0; h < q_r_sa.size(1); ++h)
-      critic_loss = critic_loss + torch::mse_loss(q_r_sa.select(1, h), h < 2 ? y_r : (h < 4 ? y_rm : y_ra));
-  }
-  if (g_.has_imitation()) {
-    f_i = q_i_->trunk(in).index_select(0, cur);
-    q_i_sa = q_i_->head_with(f_i, act);
-    for (int64_t h = 0; h < 2; ++h) critic_loss = critic_loss + torch::mse_loss(q_i_sa.select(1, h), y_i);
-  }
+  if (g_.has_reward_critic()) f_r = nets_.q_r->trunk(in).index_select(0, cur);
+  if (g_.has_imitation()) f_i = nets_.q_i->trunk(in).index_select(0, cur);
 
-  // ---- actors, on the critics before their step (history features detached)
+  // ---- actors, on the critics before their step (history features detached, heads frozen so
+  // the actors' pass back-propagates to the actions only)
+  for (auto* q : {&nets_.q_r, &nets_.q_i})
+    if (*q) (*q)->set_head_requires_grad(false);
   torch::Tensor q_pi, q_aux, imit;
   torch::Tensor q_mix = torch::zeros({M});
   if (g_.has_reward_critic()) {
-    q_pi = q_r_->head_with(f_r.detach(), x_c);
+    q_pi = nets_.q_r->head_with(f_r.detach(), x_c);
     q_mix = q_mix + twin(q_pi, 0);
   }
   if (g_.has_imitation()) {
     imit = log_teacher(x_c, cur);
-    q_mix = q_mix + c * (imit + twin(q_i_->head_with(f_i.detach(), x_c), 0));
+    q_mix = q_mix + c * (imit + twin(nets_.q_i->head_with(f_i.detach(), x_c), 0));
   }
   auto loss_pi = (beta * logp_c - q_mix).mean();
   torch::Tensor loss_aux, xa_c, logpa_c;
@@ -347,22 +314,36 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   if (g_.has_aux()) {
     xa_c = sa.x.index_select(0, cur);
     logpa_c = sa.logp.index_select(0, cur);
-    q_aux = q_r_->head_with(f_r.detach(), xa_c);
+    q_aux = nets_.q_r->head_with(f_r.detach(), xa_c);
     loss_aux = (beta * logpa_c - twin(q_aux, 0)).mean();
     actor_loss = actor_loss + loss_aux;
-    opt_aux_->zero_grad();
+    nets_.opt_aux->zero_grad();
   }
-  opt_pi_->zero_grad();
+  for (auto* q : {&nets_.q_r, &nets_.q_i})
+    if (*q) (*q)->set_head_requires_grad(true);
+
+  // ---- critic losses at the stored actions
+  torch::Tensor critic_loss = torch::zeros({});
+  if (g_.has_reward_critic()) {
+    q_r_sa = nets_.q_r->head_with(f_r, act);
+    for (int64_t h = 0; h < q_r_sa.size(1); ++h)
+      critic_loss = critic_loss + torch::mse_loss(q_r_sa.select(1, h), h < 2 ? y_r : (h < 4 ? y_rm : y_ra));
+  }
+  if (g_.has_imitation()) {
+    q_i_sa = nets_.q_i->head_with(f_i, act);
+    for (int64_t h = 0; h < 2; ++h) critic_loss = critic_loss + torch::mse_loss(q_i_sa.select(1, h), y_i);
+  }
+  nets_.opt_pi->zero_grad();
   actor_loss.backward();
   if (cfg_.grad_clip > 0) {
-    torch::nn::utils::clip_grad_norm_(pi_->parameters(), cfg_.grad_clip);
-    if (g_.has_aux()) torch::nn::utils::clip_grad_norm_(pi_aux_->parameters(), cfg_.grad_clip);
+    torch::nn::utils::clip_grad_norm_(nets_.pi->parameters(), cfg_.grad_clip);
+    if (g_.has_aux()) torch::nn::utils::clip_grad_norm_(nets_.pi_aux->parameters(), cfg_.grad_clip);
   }
-  opt_pi_->step();
-  if (g_.has_aux()) opt_aux_->step();
+  nets_.opt_pi->step();
+  if (g_.has_aux()) nets_.opt_aux->step();
 
-  // ---- critics (the actor pass left gradients on their heads: optimize() zeroes them first)
-  optimize(*opt_q_, critic_loss, q_params_, cfg_.grad_clip);
+  // ---- critics
+  optimize(*nets_.opt_q, critic_loss, nets_.q_params, cfg_.grad_clip);
 
   // ---- Proposition 3 on this batch (task-only heads; V from sampled actions)
   double diff = 0, ndiff = 0;
@@ -376,8 +357,8 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
       for (int64_t k = 1; k < cfg_.estimator_samples; ++k) {
         auto xm = torch::tanh(mu_m + sd_m * torch::randn(mu_m.sizes(), gen_));
         auto xa = torch::tanh(mu_a + sd_a * torch::randn(mu_a.sizes(), gen_));
-        v_m = v_m + twin(q_r_->head_with(fr, xm), 1);
-        v_a = v_a + twin(q_r_->head_with(fr, xa), 2);
+        v_m = v_m + twin(nets_.q_r->head_with(fr, xm), 1);
+        v_a = v_a + twin(nets_.q_r->head_with(fr, xa), 2);
       }
       v_m = v_m / static_cast<double>(cfg_.estimator_samples);
       v_a = v_a / static_cast<double>(cfg_.estimator_samples);
@@ -390,8 +371,8 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   }
 
   // ---- targets
-  if (g_.has_reward_critic()) soft_update(*q_r_tgt_, *q_r_, cfg_.tau);
-  if (g_.has_imitation()) soft_update(*q_i_tgt_, *q_i_, cfg_.tau);
+  if (g_.has_reward_critic()) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
+  if (g_.has_imitation()) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
   ++updates_;
 
   st.emplace_back("loss_q", critic_loss.item<double>());
@@ -405,30 +386,22 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   return st;
 }
 
-ModuleList GuidedSacContinuous::modules() {
-  return {{"pi", &pi_}, {"pi_aux", &pi_aux_}, {"q_r", &q_r_}, {"q_r_tgt", &q_r_tgt_}, {"q_i", &q_i_}, {"q_i_tgt", &q_i_tgt_}};
-}
-
-OptimizerList GuidedSacContinuous::optimizers() {
-  return {{"opt_pi", &opt_pi_}, {"opt_aux", &opt_aux_}, {"opt_q", &opt_q_}};
-}
-
 std::string GuidedSacContinuous::save_state() const {
-  auto* self = const_cast<GuidedSacContinuous*>(this);  // the lists hand out pointers; nothing is modified
+  auto& nets = const_cast<GuidedNetworks&>(nets_);  // the lists hand out pointers; nothing is modified
   torch::Tensor gen_state = gen_.get_state();
-  return save_guided_state(self->modules(), self->optimizers(), control_, updates_, name_,
+  return save_guided_state(nets.modules(), nets.optimizers(), control_, updates_, name_,
                            {{"generator", &gen_state}});
 }
 
 void GuidedSacContinuous::load_state(const std::string& bytes) {
   torch::Tensor gen_state;
-  load_guided_state(bytes, modules(), optimizers(), control_, updates_, name_, {{"generator", &gen_state}});
+  load_guided_state(bytes, nets_.modules(), nets_.optimizers(), control_, updates_, name_, {{"generator", &gen_state}});
   gen_.set_state(gen_state);
 }
 
 void GuidedSacContinuous::save_policy(const std::string& path) const {
   ActorFile meta{ctx_.obs, ctx_.action, cfg_.net, cfg_.log_std_min, cfg_.log_std_max};
-  save_actor_file(path, const_cast<SeqNet&>(pi_), meta);
+  save_actor_file(path, const_cast<SeqNet&>(nets_.pi), meta);
 }
 
 }  // namespace tgrl

@@ -110,17 +110,13 @@ class GuidedSacContinuous : public Algorithm {
   };
   Sample sample(SeqNet& net, const PackedInput& in);
   PackedInput to_input(const SequenceBatch& b) const;
-  ModuleList modules();
-  OptimizerList optimizers();
   std::string name_;
   AlgorithmContext ctx_;
   ContinuousSacConfig cfg_;
   Guidance g_;
   ActionScale scale_;
   int64_t n_;
-  SeqNet pi_{nullptr}, pi_aux_{nullptr}, q_r_{nullptr}, q_r_tgt_{nullptr}, q_i_{nullptr}, q_i_tgt_{nullptr};
-  std::unique_ptr<torch::optim::Adam> opt_pi_, opt_aux_, opt_q_;
-  std::vector<torch::Tensor> q_params_;
+  GuidedNetworks nets_;
   at::Generator gen_;  // the update's noise (its state is checkpointed)
   GuidanceControl control_;
   int64_t updates_ = 0;

@@ -63,48 +63,21 @@ GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& c
   has_imitation_ = g_.has_imitation();
   has_reward_critic_ = g_.has_reward_critic();
   torch::manual_seed(ctx.seed);
-  pi_ = SeqNet(ctx.obs, K_, K_, cfg.net);
-  std::vector<torch::Tensor> q_params;
-  if (has_reward_critic_) {
-    // heads: [soft Q^pi x2 (actors)] + for TGRL [task-only Q^pi x2, task-only Q^pi_R x2] (estimator)
-    const int64_t heads = has_aux_ ? 6 : 2;
-    q_r_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
-    q_r_tgt_ = SeqNet(ctx.obs, K_, heads * K_, cfg.net);
-    hard_update(*q_r_tgt_, *q_r_);
-    for (auto& p : q_r_->parameters()) q_params.push_back(p);
-  }
-  if (has_imitation_) {
-    q_i_ = SeqNet(ctx.obs, K_, 2 * K_, cfg.net);
-    q_i_tgt_ = SeqNet(ctx.obs, K_, 2 * K_, cfg.net);
-    hard_update(*q_i_tgt_, *q_i_);
-    for (auto& p : q_i_->parameters()) q_params.push_back(p);
-  }
-  if (has_aux_) {
-    pi_aux_ = SeqNet(ctx.obs, K_, K_, cfg.net);
-    opt_aux_ = std::make_unique<torch::optim::Adam>(pi_aux_->parameters(), torch::optim::AdamOptions(cfg.lr));
-  }
-  opt_pi_ = std::make_unique<torch::optim::Adam>(pi_->parameters(), torch::optim::AdamOptions(cfg.lr));
-  if (!q_params.empty()) opt_q_ = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(cfg.lr));
+  nets_.build(ctx.obs, g_, cfg.net, cfg.lr, K_, K_, K_, 0);
 }
 
 std::unique_ptr<Actor> GuidedSacDiscrete::make_actor(PolicyId which) {
   if (which == PolicyId::Aux) {
     if (!has_aux_) throw std::logic_error(name_ + " has no auxiliary policy");
-    return std::make_unique<SeqActor>(pi_aux_, K_, cfg_.epsilon);
+    return std::make_unique<SeqActor>(nets_.pi_aux, K_, cfg_.epsilon);
   }
-  return std::make_unique<SeqActor>(pi_, K_, cfg_.epsilon);
+  return std::make_unique<SeqActor>(nets_.pi, K_, cfg_.epsilon);
 }
 
 PackedInput GuidedSacDiscrete::to_input(const SequenceBatch& b) const {
   const int64_t N = b.num_positions();
-  std::vector<int64_t> shape{N};
-  for (auto s : ctx_.obs.shape) shape.push_back(s);
-  PackedInput in;
-  in.obs = to_tensor(b.obs, shape);
   auto prev = to_tensor(b.prev_action, {N}).to(torch::kLong);
-  in.prev_action = torch::one_hot(prev, K_).to(torch::kFloat32) * to_tensor(b.has_prev, {N, 1});
-  in.batch_sizes = torch::tensor(b.batch_sizes, torch::kLong);
-  return in;
+  return packed_input(b, ctx_.obs, torch::one_hot(prev, K_).to(torch::kFloat32) * to_tensor(b.has_prev, {N, 1}));
 }
 
 Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
@@ -122,16 +95,16 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   // Teacher log-probabilities, clipped (the paper's bounded cross-entropy).
   auto log_t = torch::log(to_tensor(b.teacher, {N, K_}).clamp_min(1e-30)).clamp(-cfg_.ce_clip, cfg_.ce_clip);
 
-  auto logits = pi_->forward(in);
+  auto logits = nets_.pi->forward(in);
   auto logp = torch::log_softmax(logits, 1);
   auto p = logp.exp();
 
   if (g_.kind == K::TslSupervised) {  // cross-entropy to the teacher on student-collected data
     auto t_prob = to_tensor(b.teacher, {N, K_});
     auto loss = -(t_prob * logp).sum(1).index_select(0, cur).mean();
-    opt_pi_->zero_grad();
+    nets_.opt_pi->zero_grad();
     loss.backward();
-    opt_pi_->step();
+    nets_.opt_pi->step();
     ++updates_;
     st.emplace_back("loss_pi", loss.item<double>());
     return st;
@@ -139,7 +112,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
 
   torch::Tensor logp_a, p_a;
   if (has_aux_) {
-    logp_a = torch::log_softmax(pi_aux_->forward(in), 1);
+    logp_a = torch::log_softmax(nets_.pi_aux->forward(in), 1);
     p_a = logp_a.exp();
   }
 
@@ -155,11 +128,11 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     }
     const auto not_done = (1.0 - done) * gamma;
     if (has_reward_critic_) {
-      q_r = q_r_->forward(in);
+      q_r = nets_.q_r->forward(in);
       torch::Tensor y_ra;
       {
         torch::NoGradGuard ng;
-        auto qt = q_r_tgt_->forward(in).index_select(0, nxt);
+        auto qt = nets_.q_r_tgt->forward(in).index_select(0, nxt);
         y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta_q * logpn)).sum(1);
         if (has_aux_) {
           // Task values without the entropy bonus: the estimator compares J_R, and a soft value
@@ -176,24 +149,24 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       }
     }
     if (has_imitation_) {
-      q_i = q_i_->forward(in);
+      q_i = nets_.q_i->forward(in);
       torch::Tensor y_i;
       {
         torch::NoGradGuard ng;
-        auto qt = q_i_tgt_->forward(in).index_select(0, nxt);
+        auto qt = nets_.q_i_tgt->forward(in).index_select(0, nxt);
         y_i = not_done * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
       }
       auto qc = q_i.index_select(0, cur);
       for (int64_t h = 0; h < 2; ++h)
         critic_loss = critic_loss + torch::mse_loss(qc.narrow(1, h * K_, K_).gather(1, act).squeeze(1), y_i);
     }
-    opt_q_->zero_grad();
+    nets_.opt_q->zero_grad();
     critic_loss.backward();
     if (cfg_.grad_clip > 0) {
-      if (has_reward_critic_) torch::nn::utils::clip_grad_norm_(q_r_->parameters(), cfg_.grad_clip);
-      if (has_imitation_) torch::nn::utils::clip_grad_norm_(q_i_->parameters(), cfg_.grad_clip);
+      if (has_reward_critic_) torch::nn::utils::clip_grad_norm_(nets_.q_r->parameters(), cfg_.grad_clip);
+      if (has_imitation_) torch::nn::utils::clip_grad_norm_(nets_.q_i->parameters(), cfg_.grad_clip);
     }
-    opt_q_->step();
+    nets_.opt_q->step();
   }
 
   // ---- actors (critic values from this update's forward pass, detached)
@@ -209,19 +182,19 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     q_mix = q_mix + c * (log_t.index_select(0, cur) + qi);
   }
   auto loss_pi = (p_c * (beta * logp_c - q_mix)).sum(1).mean();
-  opt_pi_->zero_grad();
+  nets_.opt_pi->zero_grad();
   loss_pi.backward();
-  if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(pi_->parameters(), cfg_.grad_clip);
-  opt_pi_->step();
+  if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(nets_.pi->parameters(), cfg_.grad_clip);
+  nets_.opt_pi->step();
 
   double loss_aux = 0, diff = 0, ndiff = 0;
   if (has_aux_) {
     auto pa_c = p_a.index_select(0, cur), logpa_c = logp_a.index_select(0, cur);
     auto l = (pa_c * (beta * logpa_c - qr_main)).sum(1).mean();
-    opt_aux_->zero_grad();
+    nets_.opt_aux->zero_grad();
     l.backward();
-    if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(pi_aux_->parameters(), cfg_.grad_clip);
-    opt_aux_->step();
+    if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(nets_.pi_aux->parameters(), cfg_.grad_clip);
+    nets_.opt_aux->step();
     loss_aux = l.item<double>();
 
     if (control_.wants_buffer_estimate()) {
@@ -238,8 +211,8 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   }
 
   // ---- targets
-  if (has_reward_critic_) soft_update(*q_r_tgt_, *q_r_, cfg_.tau);
-  if (has_imitation_) soft_update(*q_i_tgt_, *q_i_, cfg_.tau);
+  if (has_reward_critic_) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
+  if (has_imitation_) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
   ++updates_;
 
   st.emplace_back("loss_q", critic_loss.item<double>());
@@ -255,26 +228,18 @@ void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collect
   control_.end_iteration(collected);
 }
 
-ModuleList GuidedSacDiscrete::modules() {
-  return {{"pi", &pi_}, {"pi_aux", &pi_aux_}, {"q_r", &q_r_}, {"q_r_tgt", &q_r_tgt_}, {"q_i", &q_i_}, {"q_i_tgt", &q_i_tgt_}};
-}
-
-OptimizerList GuidedSacDiscrete::optimizers() {
-  return {{"opt_pi", &opt_pi_}, {"opt_aux", &opt_aux_}, {"opt_q", &opt_q_}};
-}
-
 std::string GuidedSacDiscrete::save_state() const {
-  auto* self = const_cast<GuidedSacDiscrete*>(this);  // the lists hand out pointers; nothing is modified
-  return save_guided_state(self->modules(), self->optimizers(), control_, updates_, name_);
+  auto& nets = const_cast<GuidedNetworks&>(nets_);  // the lists hand out pointers; nothing is modified
+  return save_guided_state(nets.modules(), nets.optimizers(), control_, updates_, name_);
 }
 
 void GuidedSacDiscrete::load_state(const std::string& bytes) {
-  load_guided_state(bytes, modules(), optimizers(), control_, updates_, name_);
+  load_guided_state(bytes, nets_.modules(), nets_.optimizers(), control_, updates_, name_);
 }
 
 void GuidedSacDiscrete::save_policy(const std::string& path) const {
   torch::serialize::OutputArchive ar;
-  pi_->save(ar);
+  nets_.pi->save(ar);
   ar.save_to(path);
 }
 

@@ -46,17 +46,13 @@ class GuidedSacDiscrete : public Algorithm {
 
  private:
   PackedInput to_input(const SequenceBatch& b) const;
-  /// Every network and optimizer by checkpoint key (one list for save and load).
-  ModuleList modules();
-  OptimizerList optimizers();
   std::string name_;
   AlgorithmContext ctx_;
   DiscreteSacConfig cfg_;
   Guidance g_;
   int64_t K_;
   bool has_aux_, has_imitation_, has_reward_critic_;
-  SeqNet pi_{nullptr}, pi_aux_{nullptr}, q_r_{nullptr}, q_r_tgt_{nullptr}, q_i_{nullptr}, q_i_tgt_{nullptr};
-  std::unique_ptr<torch::optim::Adam> opt_pi_, opt_aux_, opt_q_;
+  GuidedNetworks nets_;
   GuidanceControl control_;
   int64_t updates_ = 0;
 };

@@ -93,6 +93,10 @@ torch::Tensor SeqNetImpl::packed_lstm(const torch::Tensor& x, const torch::Tenso
   return torch::cat(outs, 0);
 }
 
+void SeqNetImpl::set_head_requires_grad(bool on) {
+  for (auto& p : mlp_->parameters()) p.requires_grad_(on);
+}
+
 torch::Tensor SeqNetImpl::forward(const PackedInput& in) { return mlp_->forward(trunk(in)); }
 
 torch::Tensor SeqNetImpl::trunk(const PackedInput& in) {

@@ -42,6 +42,9 @@ class SeqNetImpl : public torch::nn::Module {
   torch::Tensor trunk(const PackedInput& in);
   /// The MLP head on trunk rows and the extra input: [R, F] x [R, extra_in] -> [R, out].
   torch::Tensor head_with(const torch::Tensor& trunk_rows, const torch::Tensor& extra);
+  /// Freezes (false) or unfreezes the MLP head's parameters: a pass through a frozen head
+  /// back-propagates to its inputs only (an actor's gradient through a critic).
+  void set_head_requires_grad(bool on);
   /// One step for acting: obs [1, ...], prev_action [1, A]; `state` is updated in place.
   torch::Tensor step(const torch::Tensor& obs, const torch::Tensor& prev_action,
                      std::tuple<torch::Tensor, torch::Tensor>& state);
