@@ -15,7 +15,14 @@
 
   <!-- ROS -->
   <depend>roscpp</depend>
+  <depend>rosbag</depend>
   <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>python3-rosbag</exec_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 
@@ -32,6 +39,7 @@
 
   <!-- Tests and tooling -->
   <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>gtest</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -9,6 +9,7 @@ PKGS=(
   # ROS 1 from Debian
   ros-core-dev catkin python3-catkin-pkg python3-rospkg
   libroscpp-dev python3-rospy python3-rostest librostest-dev librosbag-dev python3-rosbag rosbash
+  python3-roslaunch python3-rostopic
   libtf2-ros-dev libtf2-geometry-msgs-dev ros-robot-state-publisher rviz
   libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libstd-srvs-dev ros-message-generation ros-message-runtime
