@@ -219,6 +219,10 @@ TEST(ContinuousTgrl, MultiplierFollowsTheTeacherQuality) {
   EXPECT_GT(good->algorithm().coef(), 0.3);
   EXPECT_GT(bad->algorithm().lambda(), 9.0);
   EXPECT_LT(bad->algorithm().coef(), 0.3);
+  // Box agreement: mean |a_pi - teacher mean|; the guided student stays nearer its good teacher
+  const double near = good->evaluate(10, 5).agreement, far = bad->evaluate(10, 5).agreement;
+  EXPECT_GE(near, 0.0);
+  EXPECT_LT(near, far);
 }
 
 TEST(ContinuousTgrl, MonteCarloEstimatorDirection) {
