@@ -53,7 +53,7 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
   Episode ep;
   ep.policy = who;
   Observation o = env.reset(seed);
-  if (teacher) teacher->reset(seed ^ 0x9E3779B97F4A7C15ULL);
+  if (teacher) teacher->reset(teacher_seed(seed));
   actor.reset();
   auto label = [&](const Observation& ob) {
     Vec d = teacher ? teacher->act(ob.teacher).flat() : Vec(dist, 1.0f / static_cast<float>(dist));
@@ -111,11 +111,24 @@ bool Trainer::iterate() {
   if (env_steps_ >= cfg_.env_steps) return false;
   // 1. Collect: alternate pi / pi_R by global episode count (half and half into one buffer).
   std::vector<Episode> fresh;
+  evaluated_ = checkpointed_ = false;
+  int aborted_in_a_row = 0;
   for (int64_t i = 0; i < cfg_.episodes_per_iter && env_steps_ < cfg_.env_steps; ++i) {
     const bool aux = actor_aux_ && (episodes_ % 2 == 1);
     const uint64_t seed = rng_();
-    Episode ep = run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
-                             aux ? PolicyId::Aux : PolicyId::Main);
+    Episode ep;
+    try {
+      ep = run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
+                       aux ? PolicyId::Aux : PolicyId::Main);
+    } catch (const EpisodeAborted& e) {
+      // A partial episode (e.g. a missing teacher label) is dropped, never trained on.
+      ++dropped_;
+      if (log) log(std::string("dropped an episode: ") + e.what());
+      if (++aborted_in_a_row >= 10) throw;
+      --i;
+      continue;
+    }
+    aborted_in_a_row = 0;
     env_steps_ += ep.length();
     ++episodes_;
     fresh.push_back(std::move(ep));
@@ -150,14 +163,18 @@ bool Trainer::iterate() {
   if (iterations_ % cfg_.eval_every == 0 || last) {
     EvalResult ev = evaluate(cfg_.eval_episodes, kEvalSeedBase);
     write_metrics_row(ev);
+    last_eval_ = ev;
+    evaluated_ = true;
     if (steps_to_target_ < 0 && ev.success_rate >= cfg_.target_success) {
       steps_to_target_ = env_steps_;
       wall_to_target_ = wall();
       if (cfg_.stop_at_target) cfg_.env_steps = env_steps_;
     }
   }
-  if (!out_dir_.empty() && cfg_.checkpoint_every > 0 && iterations_ % cfg_.checkpoint_every == 0)
+  if (!out_dir_.empty() && cfg_.checkpoint_every > 0 && iterations_ % cfg_.checkpoint_every == 0) {
     save_checkpoint(checkpoint_path());
+    checkpointed_ = true;
+  }
   return env_steps_ < cfg_.env_steps;
 }
 

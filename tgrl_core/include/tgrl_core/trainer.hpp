@@ -44,6 +44,10 @@ struct EvalResult {
   double agreement = 0;
 };
 
+/// The teacher's per-episode seed for an episode whose env seed is `episode_seed` (run_episode's
+/// derivation; the ROS teacher node uses the same one, so both ways of training agree).
+inline uint64_t teacher_seed(uint64_t episode_seed) { return episode_seed ^ 0x9E3779B97F4A7C15ULL; }
+
 /// Runs one episode with `actor`, labelling every visited step with the teacher (if any).
 Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, bool deterministic,
                     std::mt19937_64& rng, PolicyId who, double* agreement = nullptr);
@@ -63,6 +67,23 @@ class Trainer {
   int64_t env_steps() const { return env_steps_; }
   int64_t iterations() const { return iterations_; }
   Algorithm& algorithm() { return *algo_; }
+  const Algorithm& algorithm() const { return *algo_; }
+  const TrainConfig& config() const { return cfg_; }
+  // Progress after the last iterate() (the ROS learner publishes it as training statistics).
+  int64_t episodes() const { return episodes_; }
+  int64_t updates() const { return updates_; }
+  int64_t dropped_episodes() const { return dropped_; }  // aborted (EpisodeAborted), not trained on
+  double wall_seconds() const { return wall(); }
+  double updates_per_s() const { return update_seconds_ > 0 ? static_cast<double>(updates_) / update_seconds_ : 0.0; }
+  double train_success() const { return recent_success_; }
+  double train_return() const { return recent_return_; }
+  double aux_success() const { return recent_aux_success_; }
+  double aux_return() const { return recent_aux_return_; }
+  const Stats& last_stats() const { return last_stats_; }
+  /// The evaluation run by the last iterate(), or nullptr if it ran none.
+  const EvalResult* last_eval() const { return evaluated_ ? &last_eval_ : nullptr; }
+  /// Whether the last iterate() wrote checkpoint_path().
+  bool checkpointed() const { return checkpointed_; }
   /// Progress lines go here (stdout by default).
   std::function<void(const std::string&)> log = nullptr;
 
@@ -85,6 +106,9 @@ class Trainer {
   double recent_success_ = 0, recent_return_ = 0;  // over the last iteration's main-policy episodes
   double recent_aux_success_ = 0, recent_aux_return_ = 0;  // ... and its pi_R episodes
   Stats last_stats_;
+  int64_t dropped_ = 0;
+  bool evaluated_ = false, checkpointed_ = false;
+  EvalResult last_eval_;
   std::string metrics_csv_;  // everything written to metrics.csv (restored on resume)
 };
 

@@ -65,4 +65,11 @@ struct InvalidInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by an Env or Teacher that cannot finish the current episode (e.g. a remote simulator or
+/// teacher label timed out). The Trainer drops the partial episode (it is never trained on) and
+/// collects another one.
+struct EpisodeAborted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace tgrl
