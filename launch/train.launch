@@ -1,0 +1,38 @@
+<!-- Trains a student through the ROS graph: sim + teacher nodes per namespace (sim0, sim1, ...)
+     and one learner (the same Trainer as tgrl_train). Example:
+       roslaunch tgrl train.launch env:=tiger_door overrides:="train.stop_at_target=true" -->
+<launch>
+  <arg name="env" default="tiger_door" doc="environment; selects config/ENV/"/>
+  <arg name="algo" default="tgrl" doc="algorithm config (config/ENV/ALGO.yaml): tgrl, tsl, ..."/>
+  <arg name="config" default="$(find tgrl)/config/$(arg env)/$(arg algo).yaml" doc="run YAML (seed, env, teacher, algo, train)"/>
+  <arg name="overrides" default="" doc="space-separated key=value overrides for every node, e.g. 'train.stop_at_target=true train.env_steps=5000'"/>
+  <arg name="num_sims" default="1" doc="number of sim + teacher namespaces (sim0 .. sim{n-1})"/>
+  <arg name="mode" default="lockstep" doc="sim mode: lockstep (steps on the command for the current step id) or realtime"/>
+  <arg name="out" default="$(optenv PWD /tmp)/runs/ros_$(arg env)_$(arg algo)" doc="learner output directory (absolute)"/>
+  <arg name="seed" default="0" doc="run seed (overrides the file's seed)"/>
+  <arg name="resume" default="false" doc="continue from OUT/checkpoint.tgrl"/>
+  <arg name="in_process" default="false" doc="true: the learner runs the envs in-process (no sim nodes)"/>
+  <arg name="record" default="false" doc="rosbag record of the step stream into OUT/steps.bag"/>
+  <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
+
+  <include unless="$(arg in_process)" file="$(find tgrl)/launch/include/sims.launch">
+    <arg name="n" value="$(arg num_sims)"/>
+    <arg name="config" value="$(arg config)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="overrides" value="$(arg overrides)"/>
+  </include>
+
+  <node name="learner" pkg="tgrl" type="learner_node" required="true" output="screen">
+    <param name="config" value="$(arg config)"/>
+    <param name="overrides" value="$(arg overrides)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="in_process" value="$(arg in_process)"/>
+    <param name="num_sims" value="$(arg num_sims)"/>
+    <param name="step_timeout" value="$(arg step_timeout)"/>
+  </node>
+
+  <node if="$(arg record)" name="record" pkg="rosbag" type="record"
+        args="-O $(arg out)/steps.bag -e '/sim[0-9]+/(observation|step_result|command|teacher/action)' /training_stats /policy_snapshot"/>
+</launch>

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""rostest: sim_node / teacher_node topic contract on Tiger Door (vector obs, 4 actions)."""
+import math
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from tgrl.msg import ActionDistribution, Command, EnvObservation, EnvStepResult
+from tgrl.srv import Reset
+
+NS = "/sim0/"
+
+
+class Stream:
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.obs, self.priv, self.results, self.labels = {}, {}, {}, {}
+        rospy.Subscriber(NS + "observation", EnvObservation, self.put(self.obs), tcp_nodelay=True)
+        rospy.Subscriber(NS + "privileged/observation", EnvObservation, self.put(self.priv), tcp_nodelay=True)
+        rospy.Subscriber(NS + "step_result", EnvStepResult, self.put(self.results), tcp_nodelay=True)
+        rospy.Subscriber(NS + "teacher/action", ActionDistribution, self.put(self.labels), tcp_nodelay=True)
+        self.cmd = rospy.Publisher(NS + "command", Command, queue_size=10)
+        rospy.wait_for_service(NS + "reset", timeout=30)
+        self.reset_srv = rospy.ServiceProxy(NS + "reset", Reset)
+        deadline = time.time() + 20
+        while self.cmd.get_num_connections() == 0 and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)  # let the subscribers connect
+
+    def put(self, d):
+        def cb(m):
+            with self.lock:
+                d[m.step_id] = m
+        return cb
+
+    def wait(self, d, step_id, timeout=3.0):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            with self.lock:
+                if step_id in d:
+                    return d[step_id]
+            time.sleep(0.005)
+        return None
+
+    def send(self, step_id, action):
+        m = Command()
+        m.header.stamp = rospy.Time.now()
+        m.step_id = step_id
+        m.action = action
+        self.cmd.publish(m)
+
+
+class Contract(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("check_contract", anonymous=True)
+        cls.s = Stream()
+
+    def test_reset_observation_and_label(self):
+        r = self.s.reset_srv(seed=7)
+        self.assertTrue(r.ok, r.message)
+        self.assertEqual(list(r.obs.shape), [30])
+        self.assertEqual(len(r.obs.data), 30)
+        self.assertEqual(r.obs.step, 0)
+        self.assertEqual(r.obs.episode_seed, 7)
+        self.assertFalse(r.obs.done)
+        o = self.s.wait(self.s.obs, r.obs.step_id)
+        self.assertIsNotNone(o, "reset observation not published")
+        self.assertEqual(list(o.data), list(r.obs.data))
+        p = self.s.wait(self.s.priv, r.obs.step_id)
+        self.assertIsNotNone(p, "privileged observation not published")
+        lab = self.s.wait(self.s.labels, r.obs.step_id)
+        self.assertIsNotNone(lab, "teacher did not label the reset observation")
+        self.assertEqual(len(lab.probs), 4)
+        self.assertAlmostEqual(sum(lab.probs), 1.0, places=4)
+        # Same seed, same first observation.
+        r2 = self.s.reset_srv(seed=7)
+        self.assertEqual(list(r2.obs.data), list(r.obs.data))
+        self.assertEqual(r2.obs.step_id, r.obs.step_id + 1)
+
+    def test_command_steps_and_bad_commands_are_rejected(self):
+        r = self.s.reset_srv(seed=3)
+        sid = r.obs.step_id
+        for bad in ([(sid + 5, [1.0])], [(sid, [1.0, 2.0])], [(sid, [float("nan")])], [(sid, [7.0])],
+                    [(sid, [0.5])], [(sid, [])]):
+            for step_id, action in bad:
+                self.s.send(step_id, action)
+        time.sleep(0.5)
+        self.assertIsNone(self.s.wait(self.s.results, sid, timeout=0.3), "a bad command was executed")
+        # The node is alive and steps on a valid command for the current id.
+        self.s.send(sid, [1.0])
+        res = self.s.wait(self.s.results, sid)
+        self.assertIsNotNone(res, "valid command after bad ones did not step")
+        self.assertEqual(res.step, 0)
+        self.assertTrue(math.isfinite(res.reward))
+        nxt = self.s.wait(self.s.obs, sid + 1)
+        self.assertIsNotNone(nxt)
+        self.assertEqual(nxt.step, 1)
+        self.assertIsNotNone(self.s.wait(self.s.labels, sid + 1), "teacher did not label step 1")
+        # A second command for the same (now old) step id is refused.
+        self.s.send(sid, [1.0])
+        self.assertIsNone(self.s.wait(self.s.results, sid + 1, timeout=0.5))
+
+    def test_teacher_labels_every_step_and_leads_to_the_goal(self):
+        r = self.s.reset_srv(seed=11)
+        sid, done, steps, success = r.obs.step_id, False, 0, False
+        while not done and steps < 30:
+            lab = self.s.wait(self.s.labels, sid)
+            self.assertIsNotNone(lab, "no label for step id %d" % sid)
+            a = max(range(4), key=lambda i: lab.probs[i])
+            self.s.send(sid, [float(a)])
+            res = self.s.wait(self.s.results, sid)
+            self.assertIsNotNone(res, "no step result for step id %d" % sid)
+            done, success = res.terminated or res.truncated, res.success
+            nxt = self.s.wait(self.s.obs, sid + 1)
+            self.assertIsNotNone(nxt)
+            self.assertEqual(nxt.done, done)
+            sid += 1
+            steps += 1
+        self.assertTrue(done)
+        self.assertTrue(success, "following the oracle's argmax should reach the goal")
+        self.assertIsNotNone(self.s.wait(self.s.labels, sid), "the final observation is labelled too")
+        # After the end, commands are refused until reset.
+        self.s.send(sid, [0.0])
+        self.assertIsNone(self.s.wait(self.s.results, sid, timeout=0.5))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("tgrl", "sim_teacher_contract", Contract)

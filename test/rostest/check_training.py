@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""rostest: a tiny lockstep training run through sim/teacher/learner, then policy_node deploys it."""
+import json
+import os
+import shutil
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from tgrl.msg import Command, EnvStepResult, PolicySnapshot, TrainingStats
+
+
+class Training(unittest.TestCase):
+    def test_trains_publishes_stats_snapshot_and_deploys(self):
+        rospy.init_node("check_training", anonymous=True)
+        out = rospy.get_param("~out")
+        lock = threading.Lock()
+        stats, snaps, cmds, results = [], [], [], []
+
+        def keep(lst):
+            def cb(m):
+                with lock:
+                    lst.append(m)
+            return cb
+
+        rospy.Subscriber("/training_stats", TrainingStats, keep(stats))
+        rospy.Subscriber("/policy_snapshot", PolicySnapshot, keep(snaps))
+        rospy.Subscriber("/deploy/command", Command, keep(cmds))
+        rospy.Subscriber("/deploy/step_result", EnvStepResult, keep(results))
+        final = os.path.join(out, "final_eval.json")
+        deadline = time.time() + 100
+        while time.time() < deadline and not rospy.is_shutdown():
+            with lock:
+                finished = os.path.exists(final) and snaps and snaps[-1].env_steps >= 300
+                deployed = len(results) >= 5
+            if finished and deployed:
+                break
+            time.sleep(0.2)
+        with lock:
+            self.assertTrue(stats, "no training_stats")
+            self.assertGreaterEqual(stats[-1].env_steps, 300)
+            self.assertTrue(any(s.evaluated for s in stats), "no evaluation reported")
+            self.assertTrue(all(s.dropped_episodes == 0 for s in stats), "episodes were dropped")
+            its = [s.iteration for s in stats]
+            self.assertEqual(its, sorted(its))
+            self.assertTrue(snaps, "no policy_snapshot")
+            self.assertEqual(snaps[-1].algorithm, "tgrl")
+            self.assertEqual(snaps[-1].env, "tiger_door")
+            self.assertTrue(os.path.exists(snaps[-1].path), snaps[-1].path)
+            self.assertTrue(cmds, "policy_node sent no command after loading the snapshot")
+            self.assertGreaterEqual(len(results), 5, "the deployed policy did not drive the real-time sim")
+        self.assertTrue(os.path.exists(final))
+        with open(final) as f:
+            js = json.load(f)
+        self.assertEqual(js["env"], "tiger_door")
+        self.assertGreaterEqual(js["env_steps"], 300)
+        for name in ("metrics.csv", "policy.pt", "checkpoint.tgrl", "snapshot.tgrl"):
+            self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+        shutil.rmtree(out, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("tgrl", "train_smoke", Training)

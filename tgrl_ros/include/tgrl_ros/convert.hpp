@@ -1,0 +1,53 @@
+// The one converter between tgrl core types and tgrl messages (grid_map's GridMapRosConverter
+// pattern). Every from-message function validates sizes against the env's specs and finiteness,
+// and throws tgrl::InvalidInput with a message naming the field; nodes turn that into a
+// throttled warning and drop the message.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include <std_msgs/Header.h>
+
+#include "tgrl/ActionDistribution.h"
+#include "tgrl/Command.h"
+#include "tgrl/EnvObservation.h"
+#include "tgrl/EnvStepResult.h"
+#include "tgrl_core/types.hpp"
+
+namespace tgrl_ros {
+
+/// Where an observation sits in a sim node's stream.
+struct StepIndex {
+  uint64_t episode_seed = 0;
+  uint32_t episode = 0;   // the sim's episode counter
+  uint32_t step = 0;      // index within the episode
+  uint64_t step_id = 0;   // unique per sim node
+  bool done = false;      // the episode ended with this observation
+};
+
+/// A header stamped now (ROS time) with `frame_id`.
+std_msgs::Header make_header(const std::string& frame_id = "");
+
+// ---- core -> message (inputs are trusted: they come from an Env/Teacher/Actor) ----
+tgrl::EnvObservation to_msg(const tgrl::Vec& data, const tgrl::ObsSpec& spec, const StepIndex& idx,
+                            const std_msgs::Header& header);
+tgrl::EnvStepResult to_msg(const tgrl::StepResult& r, const StepIndex& acted_on, const std_msgs::Header& header);
+tgrl::ActionDistribution to_msg(const tgrl::ActionDist& d, uint64_t step_id, const std_msgs::Header& header);
+tgrl::Command to_command(const tgrl::Vec& action, uint64_t step_id, const std_msgs::Header& header);
+
+// ---- message -> core (validated; throw tgrl::InvalidInput) ----
+/// Checks `shape` (if given) equals the spec, the size, and that every value is finite.
+tgrl::Vec from_msg(const tgrl::EnvObservation& m, const tgrl::ObsSpec& spec);
+StepIndex index_of(const tgrl::EnvObservation& m);
+/// Discrete: probs of size n, each in [0, 1], summing to 1 (+-1e-3), mean/std empty.
+/// Box: mean and std of size n, finite, std > 0, probs empty.
+tgrl::ActionDist from_msg(const tgrl::ActionDistribution& m, const tgrl::ActionSpec& spec);
+/// Discrete: one integer-valued float in [0, n). Box: n finite floats in [low, high].
+tgrl::Vec from_msg(const tgrl::Command& m, const tgrl::ActionSpec& spec);
+/// Reward, flags (obs left empty: it arrives as its own EnvObservation). Checks the reward is finite.
+tgrl::StepResult from_msg(const tgrl::EnvStepResult& m);
+
+/// Throws InvalidInput naming `what` unless all n values are finite.
+void check_finite(const float* v, size_t n, const std::string& what);
+
+}  // namespace tgrl_ros

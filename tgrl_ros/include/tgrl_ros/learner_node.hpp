@@ -1,0 +1,52 @@
+// learner_node: trains with the same Trainer and the same config assembly (tools/run_setup) as
+// tgrl_train. By default the training env and the teacher are proxies of the sim and teacher nodes
+// of the first namespace in ~namespaces (RosEnv / RosTeacher over a SimLink, lockstep by step id);
+// evaluation episodes run through the same link (so the reported success is measured through the
+// graph). With ~in_process: true everything runs in-process (no sim node needed).
+//   publishes  training_stats (TrainingStats, after every iteration)
+//              policy_snapshot (PolicySnapshot, latched; after every checkpoint and at the end)
+// Private parameters:
+//   ~config, ~overrides, ~seed   the run configuration (node_config.hpp), validated like tgrl_train's
+//   ~out                         output directory (default runs/ros_latest): metrics.csv,
+//                                final_eval.json, policy.pt, checkpoint.tgrl, snapshot.tgrl
+//   ~resume                      continue from <out>/checkpoint.tgrl if it exists (default false)
+//   ~in_process                  default false
+//   ~namespaces                  sim namespaces (list or space-separated); default: ~ns_prefix +
+//                                0..~num_sims-1, i.e. [sim0]. Only the first is used for now
+//                                (the Trainer collects serially; see README).
+//   ~step_timeout, ~reset_timeout, ~connect_timeout   seconds (5, 10, 60)
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+
+#include "tgrl_core/trainer.hpp"
+#include "tgrl_ros/ros_env.hpp"
+
+namespace tgrl_ros {
+
+class LearnerNode {
+ public:
+  /// Builds the run; throws tgrl::ConfigError / std::runtime_error on bad parameters.
+  LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Trains to the budget (or until shutdown); returns the process exit code.
+  int run();
+
+ private:
+  void publish_stats();
+  void publish_snapshot();
+
+  ros::NodeHandle nh_, pnh_;
+  std::string out_, env_name_;
+  bool in_process_ = false;
+  std::vector<std::shared_ptr<SimLink>> links_;
+  std::unique_ptr<tgrl::Trainer> trainer_;
+  ros::Publisher stats_pub_, snapshot_pub_;
+  uint32_t snapshot_version_ = 0;
+  int64_t last_steps_ = 0;
+  double last_wall_ = 0;
+};
+
+}  // namespace tgrl_ros

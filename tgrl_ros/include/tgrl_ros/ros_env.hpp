@@ -1,0 +1,118 @@
+// Proxies that let the unchanged tgrl::Trainer train through a sim node and a teacher node.
+//
+// SimLink: the learner's connection to one sim namespace (e.g. /sim0), with its own callback
+// queue, serviced only by the thread that waits on it (so several links can run in parallel
+// threads without locks).
+//   reset(seed): calls the sim's `reset` service; the returned observation's step id becomes current.
+//   step(a):     publishes Command{current step id, a} and waits for the EnvStepResult of that id
+//                and the EnvObservation of id + 1.
+//   label():     waits for the teacher's ActionDistribution for exactly the current step id.
+// Anything that does not arrive within ~step_timeout seconds throws tgrl::EpisodeAborted: the
+// Trainer drops the partial episode and collects another one, so no step is ever trained on with
+// a missing or stale label (labels are matched by step id; ids never repeat within a sim run).
+// Malformed messages are dropped with a throttled warning (and then time out).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include "tgrl/ActionDistribution.h"
+#include "tgrl/EnvObservation.h"
+#include "tgrl/EnvStepResult.h"
+#include "tgrl_core/env.hpp"
+#include "tgrl_core/teacher.hpp"
+
+namespace tgrl_ros {
+
+struct LinkOptions {
+  double step_timeout = 5.0;      // s to wait for a step's result / a label
+  double reset_timeout = 10.0;    // s for the reset service call
+  double connect_timeout = 30.0;  // s to wait for the sim and teacher nodes at start
+  bool need_teacher = true;       // wait for a teacher/action publisher at start
+};
+
+/// Thrown when ROS shuts down while a link waits (not an EpisodeAborted: training stops).
+struct Shutdown : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class SimLink {
+ public:
+  /// `ns` is the sim's namespace ("sim0", "/robot1/sim"); specs come from the locally built env.
+  SimLink(const std::string& ns, const tgrl::Env& spec_env, LinkOptions opt);
+  /// Blocks until the reset service, the command subscriber and the observation / step_result
+  /// (and teacher/action) publishers are connected. Throws std::runtime_error after connect_timeout.
+  void wait_connected();
+  tgrl::Observation reset(uint64_t seed);
+  tgrl::StepResult step(const tgrl::Vec& action);
+  tgrl::ActionDist label();
+  const std::string& ns() const { return ns_; }
+  uint64_t current_step_id() const { return current_; }
+  uint64_t steps() const { return steps_; }
+
+ private:
+  void on_obs(const tgrl::EnvObservation::ConstPtr& m);
+  void on_result(const tgrl::EnvStepResult::ConstPtr& m);
+  void on_label(const tgrl::ActionDistribution::ConstPtr& m);
+  /// Services the queue until `ready()` or the timeout (then throws EpisodeAborted with `what`).
+  template <class Ready>
+  void wait_for(Ready ready, double timeout, const std::string& what);
+  void prune();
+
+  std::string ns_;
+  LinkOptions opt_;
+  tgrl::ObsSpec student_;
+  tgrl::ActionSpec action_;
+  ros::CallbackQueue queue_;
+  ros::NodeHandle nh_;
+  ros::Publisher cmd_pub_;
+  ros::Subscriber obs_sub_, result_sub_, label_sub_;
+  ros::ServiceClient reset_client_;
+  std::map<uint64_t, tgrl::EnvObservation::ConstPtr> obs_;
+  std::map<uint64_t, tgrl::EnvStepResult::ConstPtr> results_;
+  std::map<uint64_t, tgrl::ActionDistribution::ConstPtr> labels_;
+  uint64_t current_ = 0;
+  bool active_ = false;
+  uint64_t steps_ = 0, rejected_ = 0;
+};
+
+/// tgrl::Env over a SimLink (specs copied from the locally built env). Observation::teacher is
+/// left empty: the privileged observation goes from the sim to the teacher node only.
+class RosEnv : public tgrl::Env {
+ public:
+  RosEnv(std::shared_ptr<SimLink> link, const tgrl::Env& spec_env);
+  std::string name() const override { return name_; }
+  tgrl::ObsSpec student_obs_spec() const override { return student_; }
+  tgrl::ObsSpec teacher_obs_spec() const override { return teacher_; }
+  tgrl::ActionSpec action_spec() const override { return action_; }
+  int max_steps() const override { return max_steps_; }
+  tgrl::Observation reset(uint64_t seed) override { return link_->reset(seed); }
+  tgrl::StepResult step(const tgrl::Vec& action) override { return link_->step(action); }
+
+ private:
+  std::shared_ptr<SimLink> link_;
+  std::string name_;
+  tgrl::ObsSpec student_, teacher_;
+  tgrl::ActionSpec action_;
+  int max_steps_;
+};
+
+/// tgrl::Teacher answering with the teacher node's label for the link's current step id. reset()
+/// is a no-op: the teacher node resets itself from the episode seed in the observation.
+class RosTeacher : public tgrl::Teacher {
+ public:
+  explicit RosTeacher(std::shared_ptr<SimLink> link) : link_(std::move(link)) {}
+  tgrl::ActionDist act(const tgrl::Vec& teacher_obs) override {
+    (void)teacher_obs;
+    return link_->label();
+  }
+
+ private:
+  std::shared_ptr<SimLink> link_;
+};
+
+}  // namespace tgrl_ros

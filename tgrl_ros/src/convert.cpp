@@ -1,0 +1,158 @@
+#include "tgrl_ros/convert.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <ros/time.h>
+
+namespace tgrl_ros {
+
+namespace {
+std::string shape_str(const std::vector<int64_t>& s) {
+  std::ostringstream os;
+  os << '[';
+  for (size_t i = 0; i < s.size(); ++i) os << (i ? ", " : "") << s[i];
+  os << ']';
+  return os.str();
+}
+[[noreturn]] void bad(const std::string& what) { throw tgrl::InvalidInput(what); }
+}  // namespace
+
+std_msgs::Header make_header(const std::string& frame_id) {
+  std_msgs::Header h;
+  h.stamp = ros::Time::now();
+  h.frame_id = frame_id;
+  return h;
+}
+
+void check_finite(const float* v, size_t n, const std::string& what) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) bad(what + "[" + std::to_string(i) + "] is not finite");
+}
+
+tgrl::EnvObservation to_msg(const tgrl::Vec& data, const tgrl::ObsSpec& spec, const StepIndex& idx,
+                            const std_msgs::Header& header) {
+  tgrl::EnvObservation m;
+  m.header = header;
+  m.episode_seed = idx.episode_seed;
+  m.episode = idx.episode;
+  m.step = idx.step;
+  m.step_id = idx.step_id;
+  m.done = idx.done;
+  m.data = data;
+  m.shape = spec.shape;
+  return m;
+}
+
+tgrl::EnvStepResult to_msg(const tgrl::StepResult& r, const StepIndex& acted_on, const std_msgs::Header& header) {
+  tgrl::EnvStepResult m;
+  m.header = header;
+  m.step_id = acted_on.step_id;
+  m.episode = acted_on.episode;
+  m.step = acted_on.step;
+  m.reward = r.reward;
+  m.terminated = r.terminated;
+  m.truncated = r.truncated;
+  m.success = r.success;
+  return m;
+}
+
+tgrl::ActionDistribution to_msg(const tgrl::ActionDist& d, uint64_t step_id, const std_msgs::Header& header) {
+  tgrl::ActionDistribution m;
+  m.header = header;
+  m.step_id = step_id;
+  m.probs = d.probs;
+  m.mean = d.mean;
+  m.std = d.std;
+  return m;
+}
+
+tgrl::Command to_command(const tgrl::Vec& action, uint64_t step_id, const std_msgs::Header& header) {
+  tgrl::Command m;
+  m.header = header;
+  m.step_id = step_id;
+  m.action = action;
+  return m;
+}
+
+tgrl::Vec from_msg(const tgrl::EnvObservation& m, const tgrl::ObsSpec& spec) {
+  if (!m.shape.empty() && m.shape != spec.shape)
+    bad("observation shape " + shape_str(m.shape) + ", expected " + shape_str(spec.shape));
+  if (static_cast<int64_t>(m.data.size()) != spec.size())
+    bad("observation has " + std::to_string(m.data.size()) + " values, expected " + std::to_string(spec.size()));
+  check_finite(m.data.data(), m.data.size(), "observation.data");
+  return tgrl::Vec(m.data.begin(), m.data.end());
+}
+
+StepIndex index_of(const tgrl::EnvObservation& m) {
+  StepIndex i;
+  i.episode_seed = m.episode_seed;
+  i.episode = m.episode;
+  i.step = m.step;
+  i.step_id = m.step_id;
+  i.done = m.done;
+  return i;
+}
+
+tgrl::ActionDist from_msg(const tgrl::ActionDistribution& m, const tgrl::ActionSpec& spec) {
+  tgrl::ActionDist d;
+  const size_t n = static_cast<size_t>(spec.n);
+  if (spec.discrete()) {
+    if (m.probs.size() != n)
+      bad("action distribution has " + std::to_string(m.probs.size()) + " probabilities, expected " +
+          std::to_string(n));
+    if (!m.mean.empty() || !m.std.empty()) bad("action distribution for discrete actions has mean/std");
+    check_finite(m.probs.data(), n, "probs");
+    double sum = 0;
+    for (float p : m.probs) {
+      if (p < 0.0f || p > 1.0f) bad("action distribution has a probability outside [0, 1]");
+      sum += p;
+    }
+    if (std::abs(sum - 1.0) > 1e-3) bad("action probabilities sum to " + std::to_string(sum) + ", not 1");
+    d.probs.assign(m.probs.begin(), m.probs.end());
+  } else {
+    if (m.mean.size() != n || m.std.size() != n)
+      bad("action distribution has " + std::to_string(m.mean.size()) + " means and " +
+          std::to_string(m.std.size()) + " stds, expected " + std::to_string(n) + " each");
+    if (!m.probs.empty()) bad("action distribution for Box actions has probabilities");
+    check_finite(m.mean.data(), n, "mean");
+    check_finite(m.std.data(), n, "std");
+    for (float s : m.std)
+      if (!(s > 0.0f)) bad("action distribution has a std <= 0");
+    d.mean.assign(m.mean.begin(), m.mean.end());
+    d.std.assign(m.std.begin(), m.std.end());
+  }
+  return d;
+}
+
+tgrl::Vec from_msg(const tgrl::Command& m, const tgrl::ActionSpec& spec) {
+  const size_t want = static_cast<size_t>(spec.stored_size());
+  if (m.action.size() != want)
+    bad("command has " + std::to_string(m.action.size()) + " values, expected " + std::to_string(want));
+  check_finite(m.action.data(), m.action.size(), "command.action");
+  if (spec.discrete()) {
+    const float a = m.action[0];
+    if (a != std::floor(a) || a < 0.0f || a >= static_cast<float>(spec.n))
+      bad("command action " + std::to_string(a) + " is not an action index in [0, " + std::to_string(spec.n) + ")");
+  } else {
+    for (size_t i = 0; i < want; ++i) {
+      const bool have_bounds = spec.low.size() == want && spec.high.size() == want;
+      if (have_bounds && (m.action[i] < spec.low[i] || m.action[i] > spec.high[i]))
+        bad("command action[" + std::to_string(i) + "] = " + std::to_string(m.action[i]) + " outside [" +
+            std::to_string(spec.low[i]) + ", " + std::to_string(spec.high[i]) + "]");
+    }
+  }
+  return tgrl::Vec(m.action.begin(), m.action.end());
+}
+
+tgrl::StepResult from_msg(const tgrl::EnvStepResult& m) {
+  if (!std::isfinite(m.reward)) bad("step result reward is not finite");
+  tgrl::StepResult r;
+  r.reward = m.reward;
+  r.terminated = m.terminated;
+  r.truncated = m.truncated;
+  r.success = m.success;
+  return r;
+}
+
+}  // namespace tgrl_ros

@@ -1,0 +1,165 @@
+#include "tgrl_ros/learner_node.hpp"
+
+#include <filesystem>
+
+#include "run_setup.hpp"
+#include "tgrl/PolicySnapshot.h"
+#include "tgrl/TrainingStats.h"
+#include "tgrl_core/checkpoint.hpp"
+#include "tgrl_ros/convert.hpp"
+#include "tgrl_ros/node_config.hpp"
+
+namespace tgrl_ros {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kLog = "learner";
+double get_positive(const ros::NodeHandle& pnh, const std::string& name, double def) {
+  double v = def;
+  pnh.param(name, v, def);
+  if (!(v > 0.0)) throw tgrl::ConfigError("rosparam " + pnh.resolveName(name) + ": must be > 0");
+  return v;
+}
+}  // namespace
+
+LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  NodeConfig cfg = load_node_config(pnh_, false, kLog);
+  pnh_.param<std::string>("out", out_, "runs/ros_latest");
+  out_ = fs::absolute(out_).lexically_normal().string();
+  bool resume = false;
+  pnh_.param("resume", resume, false);
+  pnh_.param("in_process", in_process_, false);
+  LinkOptions lo;
+  lo.step_timeout = get_positive(pnh_, "step_timeout", 5.0);
+  lo.reset_timeout = get_positive(pnh_, "reset_timeout", 10.0);
+  lo.connect_timeout = get_positive(pnh_, "connect_timeout", 60.0);
+  std::vector<std::string> namespaces = get_string_list(pnh_, "namespaces");
+  if (namespaces.empty()) {
+    int n = 1;
+    std::string prefix;
+    pnh_.param("num_sims", n, 1);
+    pnh_.param<std::string>("ns_prefix", prefix, "sim");
+    if (n < 1 || n > 256) throw tgrl::ConfigError("rosparam " + pnh_.resolveName("num_sims") + ": outside [1, 256]");
+    for (int i = 0; i < n; ++i) namespaces.push_back(prefix + std::to_string(i));
+  }
+
+  tgrl::RunHooks hooks;
+  if (!in_process_) {
+    hooks.teacher = [&](const tgrl::Env& local) -> std::unique_ptr<tgrl::Teacher> {
+      for (const auto& ns : namespaces) links_.push_back(std::make_shared<SimLink>(ns, local, lo));
+      return std::make_unique<RosTeacher>(links_.front());
+    };
+    hooks.env = [&](const tgrl::Env& local) { return std::make_unique<RosEnv>(links_.front(), local); };
+    hooks.eval_env = [&](const tgrl::Env& local) { return std::make_unique<RosEnv>(links_.front(), local); };
+  }
+  // build_run applies the teacher hook first, so links_ exists for the env hooks.
+  tgrl::RunSetup run = tgrl::build_run(cfg.root, cfg.source, out_, hooks);
+  env_name_ = cfg.root["env"]["name"].as<std::string>();  // validated by build_run
+  trainer_ = std::move(run.trainer);
+  trainer_->log = [](const std::string& s) { ROS_INFO_NAMED(kLog, "%s", s.c_str()); };
+  if (resume && fs::exists(trainer_->checkpoint_path())) {
+    trainer_->load_checkpoint(trainer_->checkpoint_path());
+    ROS_INFO_NAMED(kLog, "resumed from %s at env step %ld", trainer_->checkpoint_path().c_str(),
+                   static_cast<long>(trainer_->env_steps()));
+  }
+  last_steps_ = trainer_->env_steps();
+  last_wall_ = trainer_->wall_seconds();
+  stats_pub_ = nh_.advertise<tgrl::TrainingStats>("training_stats", 100);
+  snapshot_pub_ = nh_.advertise<tgrl::PolicySnapshot>("policy_snapshot", 10, true);
+  std::string ns_list;
+  for (auto& l : links_) ns_list += " " + l->ns();
+  ROS_INFO_NAMED(kLog, "%s, out %s%s%s", in_process_ ? "in-process" : "through ROS", out_.c_str(),
+                 in_process_ ? "" : ", sims:", ns_list.c_str());
+  if (links_.size() > 1)
+    ROS_WARN_NAMED(kLog, "%zu sim namespaces given; collection is serial, only %s is used", links_.size(),
+                   links_.front()->ns().c_str());
+}
+
+void LearnerNode::publish_stats() {
+  const auto& t = *trainer_;
+  tgrl::TrainingStats m;
+  m.header = make_header();
+  m.env_steps = static_cast<uint64_t>(t.env_steps());
+  m.episodes = static_cast<uint64_t>(t.episodes());
+  m.iteration = static_cast<uint64_t>(t.iterations());
+  m.updates = static_cast<uint64_t>(t.updates());
+  m.dropped_episodes = static_cast<uint64_t>(t.dropped_episodes());
+  m.wall_s = t.wall_seconds();
+  const double dt = m.wall_s - last_wall_;
+  m.env_steps_per_s = dt > 0 ? static_cast<double>(t.env_steps() - last_steps_) / dt : 0.0;
+  last_steps_ = t.env_steps();
+  last_wall_ = m.wall_s;
+  m.train_success = t.train_success();
+  m.train_return = t.train_return();
+  m.aux_success = t.aux_success();
+  m.aux_return = t.aux_return();
+  if (const tgrl::EvalResult* ev = t.last_eval()) {
+    m.evaluated = true;
+    m.eval_success = ev->success_rate;
+    m.eval_return = ev->mean_return;
+  }
+  m.coef = t.algorithm().coef();
+  m.lagrange_lambda = t.algorithm().lambda();
+  m.loss_q = m.loss_pi = std::nan("");
+  for (const auto& kv : t.last_stats()) {
+    if (kv.first == "loss_q") m.loss_q = kv.second;
+    if (kv.first == "loss_pi") m.loss_pi = kv.second;
+  }
+  m.updates_per_s = t.updates_per_s();
+  stats_pub_.publish(m);
+}
+
+void LearnerNode::publish_snapshot() {
+  // The algorithm's whole state in the checkpoint format (section "algorithm"), which policy_node
+  // loads with Algorithm::load_state; policy.pt (the student's weights) is written next to it.
+  const std::string path = out_ + "/snapshot.tgrl";
+  tgrl::write_checkpoint(path, {{"algorithm", trainer_->algorithm().save_state()}});
+  const std::string pt = out_ + "/policy.pt", tmp = pt + ".tmp";
+  trainer_->algorithm().save_policy(tmp);
+  fs::rename(tmp, pt);
+  tgrl::PolicySnapshot m;
+  m.header = make_header();
+  m.version = ++snapshot_version_;
+  m.path = path;
+  m.algorithm = trainer_->algorithm().name();
+  m.env = env_name_;
+  m.env_steps = static_cast<uint64_t>(trainer_->env_steps());
+  snapshot_pub_.publish(m);
+  ROS_INFO_NAMED(kLog, "policy snapshot %u at %ld env steps: %s", m.version, static_cast<long>(m.env_steps),
+                 path.c_str());
+}
+
+int LearnerNode::run() {
+  try {
+    for (auto& l : links_) l->wait_connected();
+    const ros::WallTime t0 = ros::WallTime::now();
+    const int64_t s0 = trainer_->env_steps();
+    bool more = true;
+    while (ros::ok() && more) {
+      more = trainer_->iterate();
+      publish_stats();
+      if (trainer_->checkpointed()) publish_snapshot();
+    }
+    if (!ros::ok()) {
+      ROS_WARN_NAMED(kLog, "shutdown: stopping (resume from the last checkpoint with ~resume)");
+      return 0;
+    }
+    trainer_->run();  // the budget is spent: final evaluation, policy.pt, final_eval.json, checkpoint
+    publish_snapshot();
+    const double wall = (ros::WallTime::now() - t0).toSec();
+    ROS_INFO_NAMED(kLog, "done: %ld env steps in %.1f s (%.1f env steps/s including updates and evaluation)",
+                   static_cast<long>(trainer_->env_steps() - s0), wall,
+                   static_cast<double>(trainer_->env_steps() - s0) / wall);
+    ros::WallDuration(0.5).sleep();  // let subscribers take the last messages
+    return 0;
+  } catch (const Shutdown&) {
+    ROS_WARN_NAMED(kLog, "shutdown during an episode: stopping (resume from the last checkpoint)");
+    return 0;
+  } catch (const std::exception& e) {
+    ROS_FATAL_NAMED(kLog, "training failed: %s", e.what());
+    return 1;
+  }
+}
+
+}  // namespace tgrl_ros

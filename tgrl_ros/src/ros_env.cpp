@@ -1,0 +1,149 @@
+#include "tgrl_ros/ros_env.hpp"
+
+#include "tgrl/Command.h"
+#include "tgrl/Reset.h"
+#include "tgrl_ros/convert.hpp"
+
+namespace tgrl_ros {
+
+namespace {
+constexpr const char* kLog = "learner";
+std::string id_str(uint64_t id) { return std::to_string(id); }
+}  // namespace
+
+SimLink::SimLink(const std::string& ns, const tgrl::Env& spec_env, LinkOptions opt)
+    : ns_(ns), opt_(opt), student_(spec_env.student_obs_spec()), action_(spec_env.action_spec()), nh_(ns) {
+  nh_.setCallbackQueue(&queue_);
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  cmd_pub_ = nh_.advertise<tgrl::Command>("command", 100);
+  obs_sub_ = nh_.subscribe("observation", 100, &SimLink::on_obs, this, hints);
+  result_sub_ = nh_.subscribe("step_result", 100, &SimLink::on_result, this, hints);
+  if (opt_.need_teacher) label_sub_ = nh_.subscribe("teacher/action", 100, &SimLink::on_label, this, hints);
+  reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
+}
+
+void SimLink::wait_connected() {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(opt_.connect_timeout);
+  for (;;) {
+    const bool srv = reset_client_.exists();
+    const bool cmd = cmd_pub_.getNumSubscribers() > 0;
+    const bool obs = obs_sub_.getNumPublishers() > 0 && result_sub_.getNumPublishers() > 0;
+    const bool lab = !opt_.need_teacher || label_sub_.getNumPublishers() > 0;
+    if (srv && cmd && obs && lab) break;
+    if (!ros::ok()) throw Shutdown("shutdown while waiting for " + ns_);
+    if (ros::WallTime::now() > end)
+      throw std::runtime_error(ns_ + ": sim/teacher nodes not connected after " + std::to_string(opt_.connect_timeout) +
+                               " s (reset service " + (srv ? "ok" : "missing") + ", command subscriber " +
+                               (cmd ? "ok" : "missing") + ", observation/step_result " + (obs ? "ok" : "missing") +
+                               ", teacher/action " + (lab ? "ok" : "missing") + ")");
+    queue_.callAvailable(ros::WallDuration(0.05));
+  }
+  if (!reset_client_.isValid()) reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
+  ROS_INFO_NAMED(kLog, "connected to %s", nh_.getNamespace().c_str());
+}
+
+template <class Ready>
+void SimLink::wait_for(Ready ready, double timeout, const std::string& what) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  for (;;) {
+    if (ready()) return;
+    if (!ros::ok()) throw Shutdown("shutdown while waiting for " + what);
+    if (ros::WallTime::now() > end) {
+      active_ = false;
+      throw tgrl::EpisodeAborted(nh_.getNamespace() + ": no " + what + " within " + std::to_string(timeout) + " s");
+    }
+    queue_.callAvailable(ros::WallDuration(0.002));
+  }
+}
+
+void SimLink::prune() {
+  obs_.erase(obs_.begin(), obs_.lower_bound(current_));
+  results_.erase(results_.begin(), results_.lower_bound(current_));
+  labels_.erase(labels_.begin(), labels_.lower_bound(current_));
+}
+
+void SimLink::on_obs(const tgrl::EnvObservation::ConstPtr& m) {
+  if (m->step_id < current_) return;  // an earlier step's copy (e.g. the reset observation)
+  if (obs_.size() < 1000) obs_[m->step_id] = m;
+}
+void SimLink::on_result(const tgrl::EnvStepResult::ConstPtr& m) {
+  if (m->step_id < current_) return;
+  if (results_.size() < 1000) results_[m->step_id] = m;
+}
+void SimLink::on_label(const tgrl::ActionDistribution::ConstPtr& m) {
+  if (m->step_id < current_) return;  // stale: never used
+  if (labels_.size() < 1000) labels_[m->step_id] = m;
+}
+
+tgrl::Observation SimLink::reset(uint64_t seed) {
+  queue_.callAvailable();  // take in whatever is pending first
+  tgrl::Reset srv;
+  srv.request.seed = seed;
+  if (!reset_client_.isValid()) reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
+  if (!reset_client_.waitForExistence(ros::Duration(opt_.reset_timeout)) || !reset_client_.call(srv)) {
+    if (!ros::ok()) throw Shutdown("shutdown during reset of " + ns_);
+    reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
+    throw tgrl::EpisodeAborted(nh_.getNamespace() + ": reset service call failed");
+  }
+  if (!srv.response.ok) throw tgrl::EpisodeAborted(nh_.getNamespace() + ": reset refused: " + srv.response.message);
+  tgrl::Observation o;
+  try {
+    o.student = from_msg(srv.response.obs, student_);
+  } catch (const tgrl::InvalidInput& e) {
+    throw tgrl::EpisodeAborted(nh_.getNamespace() + ": bad reset observation: " + e.what());
+  }
+  current_ = srv.response.obs.step_id;
+  active_ = true;
+  prune();
+  return o;
+}
+
+tgrl::StepResult SimLink::step(const tgrl::Vec& action) {
+  if (!active_) throw tgrl::EpisodeAborted(nh_.getNamespace() + ": step without a running episode");
+  const uint64_t id = current_;
+  cmd_pub_.publish(to_command(action, id, make_header()));
+  for (;;) {
+    wait_for([&] { return results_.count(id) && obs_.count(id + 1); }, opt_.step_timeout,
+             "step_result " + id_str(id) + " and observation " + id_str(id + 1));
+    try {
+      tgrl::StepResult r = from_msg(*results_.at(id));
+      r.obs.student = from_msg(*obs_.at(id + 1), student_);
+      current_ = id + 1;
+      if (r.terminated || r.truncated) active_ = false;
+      ++steps_;
+      prune();
+      return r;
+    } catch (const tgrl::InvalidInput& e) {
+      ++rejected_;
+      ROS_WARN_THROTTLE_NAMED(1.0, kLog, "%s: step %lu: malformed message dropped: %s", ns_.c_str(),
+                              static_cast<unsigned long>(id), e.what());
+      results_.erase(id);
+      obs_.erase(id + 1);
+    }
+  }
+}
+
+tgrl::ActionDist SimLink::label() {
+  const uint64_t id = current_;
+  for (;;) {
+    wait_for([&] { return labels_.count(id) != 0; }, opt_.step_timeout, "teacher/action for step id " + id_str(id));
+    try {
+      return from_msg(*labels_.at(id), action_);
+    } catch (const tgrl::InvalidInput& e) {
+      ++rejected_;
+      ROS_WARN_THROTTLE_NAMED(1.0, kLog, "%s: label for step %lu dropped: %s", ns_.c_str(),
+                              static_cast<unsigned long>(id), e.what());
+      labels_.erase(id);
+    }
+  }
+}
+
+RosEnv::RosEnv(std::shared_ptr<SimLink> link, const tgrl::Env& spec_env)
+    : link_(std::move(link)),
+      name_(spec_env.name()),
+      student_(spec_env.student_obs_spec()),
+      teacher_(spec_env.teacher_obs_spec()),
+      action_(spec_env.action_spec()),
+      max_steps_(spec_env.max_steps()) {}
+
+}  // namespace tgrl_ros
