@@ -146,6 +146,7 @@ TEST(HandPen, ADroppedPenTerminatesAndIsFlagged) {
   StepResult r = env.step(Vec(20, 0.0f));
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.success);
+  EXPECT_NEAR(r.reward, -env.distance() - env.config().drop_penalty, 1e-9);
   bool flagged = false;
   for (auto& [k, v] : env.episode_info()) flagged |= (k == "dropped" && v == 1.0);
   EXPECT_TRUE(flagged);

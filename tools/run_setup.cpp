@@ -17,7 +17,10 @@ RunSetup build_run(YAML::Node root, const std::string& source, const std::string
   ConfigReader tsec = top.child("teacher");
   std::unique_ptr<Teacher> teacher = envs::make_teacher(*env, tsec);
   AlgorithmContext ctx{env->student_obs_spec(), env->action_spec(), s.seed};
-  auto algo = make_algorithm(ctx, top.child("algo"));
+  ConfigReader asec = top.child("algo");
+  auto algo = make_algorithm(ctx, asec);
+  if (!teacher && algo->needs_teacher())
+    tsec.fail("name", "'none', but algorithm '" + algo->name() + "' needs a teacher");
   TrainConfig tc = TrainConfig::from(top.child("train"));
   top.finish();
   if (hooks.teacher) teacher = hooks.teacher(*env);

@@ -44,6 +44,8 @@ HandPenConfig HandPenConfig::from(ConfigReader& r) {
   c.student_goal = r.get_bool("student_goal", c.student_goal);
   c.position_noise = r.get_double("position_noise", c.position_noise, 0.0, 0.05);
   c.drop_height = r.get_double("drop_height", c.drop_height, 0.001, 1.0);
+  c.drop_penalty = r.get_double("drop_penalty", c.drop_penalty, 0.0, 1e6);
+  c.privileged = r.get_enum("observe", "student", {"student", "privileged"}) == "privileged";
   return c;
 }
 
@@ -191,6 +193,7 @@ StepResult HandPen::step(const Vec& action) {
   r.reward = -dist;
   dropped_ = !finite || p[2] < start_z_ - cfg_.drop_height;
   r.terminated = dropped_;
+  if (dropped_) r.reward -= cfg_.drop_penalty;
   r.truncated = !r.terminated && steps_ >= cfg_.max_steps;
   r.success = !dropped_ && dist < cfg_.success_threshold;
   done_ = r.terminated || r.truncated;
@@ -237,6 +240,7 @@ Observation HandPen::observe() const {
   const mjtNum* v = d_->qvel + hand_->pen_dof_adr();
   for (int k = 0; k < 6; ++k) ob.teacher.push_back(static_cast<float>(std::clamp(v[k], -kVelClip, kVelClip)));
   for (double g : goal_) ob.teacher.push_back(static_cast<float>(g));
+  if (cfg_.privileged) ob.student = ob.teacher;
   return ob;
 }
 

@@ -1,10 +1,28 @@
 // The one list of environments and teachers. Adding one is a factory line here.
 #include "tgrl_envs/registry.hpp"
 
+#include <filesystem>
+
+#include "tgrl_core/policy_teacher.hpp"
+
 #include "tgrl_envs/hand_pen.hpp"
 #include "tgrl_envs/tiger_door.hpp"
 
 namespace tgrl::envs {
+
+namespace {
+// A relative teacher file is looked up from the working directory, then from the source tree
+// (so shipped weights work from anywhere).
+std::string resolve_data_path(const std::string& p) {
+  namespace fs = std::filesystem;
+  if (p.empty() || fs::path(p).is_absolute() || fs::exists(p)) return p;
+#ifdef TGRL_SOURCE_DIR
+  const fs::path in_tree = fs::path(TGRL_SOURCE_DIR) / p;
+  if (fs::exists(in_tree)) return in_tree.string();
+#endif
+  return p;
+}
+}  // namespace
 
 const EnvRegistry& env_registry() {
   static const EnvRegistry reg = [] {
@@ -23,6 +41,18 @@ const TeacherRegistry& teacher_registry() {
     TeacherRegistry r("teacher");
     r.add("tiger_door/oracle", [](const Env&, ConfigReader& c) {
       return std::make_unique<TigerDoorOracle>(TigerDoorOracleConfig::from(c));
+    });
+    // A SAC policy trained on the privileged observation (config/hand_pen/teacher.yaml).
+    r.add("hand_pen/policy", [](const Env& env, ConfigReader& c) {
+      const std::string path = c.get_string("path", "config/hand_pen/teacher_policy.pt");
+      PolicyTeacherOptions o;
+      o.std_floor = c.get_double("std_floor", o.std_floor, 1e-6, 10.0);
+      o.deterministic = c.get_bool("deterministic", o.deterministic);
+      try {
+        return load_policy_teacher(resolve_data_path(path), env.teacher_obs_spec(), env.action_spec(), o);
+      } catch (const std::exception& e) {
+        c.fail("path", e.what());
+      }
     });
     return r;
   }();
@@ -43,6 +73,10 @@ std::unique_ptr<Env> make_env(ConfigReader section) {
 std::unique_ptr<Teacher> make_teacher(const Env& env, ConfigReader section) {
   const auto& reg = teacher_registry();
   const std::string name = section.get_string("name", "oracle");
+  if (name == "none") {  // no teacher (reward-only learners); build_run refuses it for the others
+    section.finish();
+    return nullptr;
+  }
   const std::string key = env.name() + "/" + name;
   if (!reg.contains(key)) {
     // List only the teachers of this environment, without the "<env>/" prefix.

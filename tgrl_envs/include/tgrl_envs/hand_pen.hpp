@@ -13,7 +13,7 @@
 // Reward: -d, d = the angle between the pen's axis and the goal's axis (the rotation distance
 // with the rotation about the pen's symmetry axis removed). Success: d < success_threshold at
 // the last step (Gym's convention). A pen that falls off the palm ends the episode (terminated,
-// `dropped` in episode_info). Episodes last max_steps control steps of `substeps` x timestep.
+// `dropped` in episode_info) with a penalty (`drop_penalty`). Episodes last max_steps control steps of `substeps` x timestep.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -45,6 +45,14 @@ struct HandPenConfig {
   bool student_goal = true;         // `student_goal`: goal quaternion in the student obs
   double position_noise = 0.005;    // `position_noise`: uniform +- m on the pen's initial xy
   double drop_height = 0.05;        // `drop_height`: pen centre this far below its start = dropped
+  /// `drop_penalty`: subtracted from the reward of the step that drops the pen. With reward -d,
+  /// ending the episode early would otherwise save the agent its future negative rewards, so
+  /// dropping would pay; 50 exceeds pi / (1 - 0.9) = 31.4, the worst discounted value of keeping
+  /// the pen (gamma 0.9), so dropping never pays.
+  double drop_penalty = 50.0;
+  /// `observe`: student (touch + joints, the default) | privileged (the student observation is the
+  /// teacher's: how the SAC teacher is trained, config/hand_pen/teacher.yaml).
+  bool privileged = false;
   static HandPenConfig from(ConfigReader& r);
 };
 
@@ -56,7 +64,7 @@ class HandPen : public Env {
   HandPen& operator=(const HandPen&) = delete;
 
   std::string name() const override { return "hand_pen"; }
-  ObsSpec student_obs_spec() const override { return {{student_size_}}; }
+  ObsSpec student_obs_spec() const override { return {{cfg_.privileged ? student_size_ + 17 : student_size_}}; }
   ObsSpec teacher_obs_spec() const override { return {{student_size_ + 17}}; }
   ActionSpec action_spec() const override;
   int max_steps() const override { return cfg_.max_steps; }

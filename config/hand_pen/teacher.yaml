@@ -1,0 +1,35 @@
+# The privileged teacher for hand_pen: SAC (algo rl: reward only) on the privileged observation
+# (touch + joints + goal + pen pose and velocity), feed-forward. Its policy.pt is shipped as
+# config/hand_pen/teacher_policy.pt and loaded by the `policy` teacher (config/hand_pen/tgrl.yaml).
+#   tgrl_train --config config/hand_pen/teacher.yaml --out runs/hand_teacher
+seed: 0
+threads: 1
+env:
+  name: hand_pen
+  observe: privileged
+  goal_max_angle: 1.0   # difficulty knob (rad); the paper's task is 3.14159 (see README)
+teacher:
+  name: none
+algo:
+  name: rl
+  gamma: 0.9
+  tau: 0.005
+  lr: 3.0e-4
+  entropy: 0.01          # fixed entropy coefficient (the paper's Hand setting)
+  net:
+    recurrent: false
+    obs_embed: 128
+    mlp: [256, 256]
+train:
+  env_steps: 200000
+  episodes_per_iter: 10
+  updates_per_iter: 250
+  window: 1              # feed-forward: single transitions
+  batch: 256
+  start_episodes: 20
+  eval_every: 5
+  eval_episodes: 20
+  final_eval_episodes: 100
+  checkpoint_every: 10
+  checkpoint_buffer: false
+  buffer_steps: 1000000
