@@ -59,13 +59,17 @@ TEST(HandPen, ObservationLayoutAndSpecs) {
   ASSERT_EQ(static_cast<int64_t>(o.student.size()), env.student_obs_spec().size());
   ASSERT_EQ(static_cast<int64_t>(o.teacher.size()), env.teacher_obs_spec().size());
   for (float x : o.teacher) ASSERT_TRUE(std::isfinite(x));
-  // The student's goal block equals the teacher's goal block; the teacher's pen pose is the env's.
+  // The student's goal block equals the teacher's goal block; the teacher's pen pose is the env's
+  // (position as the offset from the start in units of 2 cm).
   const int64_t s = env.student_obs_spec().size();
   for (int k = 0; k < 4; ++k) {
     EXPECT_FLOAT_EQ(o.student[s - 4 + k], static_cast<float>(env.goal_quat()[k]));
     EXPECT_FLOAT_EQ(o.teacher[s + 13 + k], static_cast<float>(env.goal_quat()[k]));
     EXPECT_FLOAT_EQ(o.teacher[s + 3 + k], static_cast<float>(env.pen_quat()[k]));
   }
+  const mjtNum* pen = env.data()->qpos + env.hand().pen_qpos_adr();
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(o.teacher[s + k], (pen[k] - env.hand().pen_initial_pose()[k]) / 0.02, 1e-4);
 }
 
 TEST(HandPen, ResetRestsThePenOnThePalmAndIsDeterministic) {

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   app.add_option("--steps", steps, "control steps per measurement")->check(CLI::PositiveNumber);
   app.add_option("--repeats", repeats, "measurements (the best is reported)")->check(CLI::PositiveNumber);
+  int64_t zero_episodes = 0;
+  app.add_option("--zero-policy", zero_episodes,
+                 "also report the success rate of the zero action (hold the home pose) over this many episodes");
   app.add_option("overrides", overrides, "env.key=value overrides of the hand_pen env section");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -110,6 +113,21 @@ int main(int argc, char** argv) {
     std::printf("episodes   %lld (%lld ended by a drop)\n", static_cast<long long>(total_episodes),
                 static_cast<long long>(drops));
     std::printf("raw mj_step x %d: %.0f control steps/s (%.0f mj_step/s)\n", substeps, best_raw, best_raw * substeps);
+    if (zero_episodes > 0) {
+      int64_t wins = 0, drops0 = 0;
+      double final_d = 0;
+      for (int64_t e = 0; e < zero_episodes; ++e) {
+        env.reset(2000000011ULL + e);
+        StepResult r;
+        do r = env.step(Vec(na, 0.0f)); while (!r.terminated && !r.truncated);
+        wins += r.success;
+        drops0 += r.terminated;
+        final_d += env.distance();
+      }
+      std::printf("zero action: success %.3f, drops %.3f, mean final distance %.3f rad over %lld episodes\n",
+                  double(wins) / zero_episodes, double(drops0) / zero_episodes, final_d / zero_episodes,
+                  static_cast<long long>(zero_episodes));
+    }
     std::printf("ratio env/raw: %.3f\n", best_env / best_raw);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tgrl_bench_env: %s\n", e.what());

@@ -16,14 +16,15 @@ algo:
   tau: 0.005
   lr: 3.0e-4
   entropy: 0.01          # fixed entropy coefficient (the paper's Hand setting)
+  log_std_max: -1.0      # sigma <= 0.37 before tanh: full-range flailing drops the pen in ~20 steps
   net:
     recurrent: false
     obs_embed: 128
     mlp: [256, 256]
 train:
-  env_steps: 200000
+  env_steps: 150000
   episodes_per_iter: 10
-  updates_per_iter: 250
+  updates_per_iter: 150
   window: 1              # feed-forward: single transitions
   batch: 256
   start_episodes: 20

@@ -12,7 +12,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kSettleSteps = 10;     // zero-action control steps before the episode starts
 constexpr int kMaxResamples = 20;    // initial poses tried before giving up
-constexpr double kVelClip = 10.0;    // rad/s, joint velocities in the observation
+constexpr double kVelClip = 10.0;    // clip of velocities in the observation (rad/s, or units)
+constexpr double kPenPosUnit = 0.02; // m: pen position offsets in the teacher observation
+constexpr double kPenVelUnit = 0.1;  // m/s: pen linear velocity in the teacher observation
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
@@ -236,9 +238,15 @@ Observation HandPen::observe() const {
   ob.student = student_obs();
   ob.teacher = ob.student;
   const mjtNum* p = d_->qpos + hand_->pen_qpos_adr();
-  for (int k = 0; k < 7; ++k) ob.teacher.push_back(static_cast<float>(p[k]));
+  // Scaled so that what matters is of order 1 for a network: the position as the offset from
+  // the pen's start in units of kPenPosUnit (a drop is -2.5 units), velocities in kPenVelUnit.
+  const auto& init = hand_->pen_initial_pose();
+  for (int k = 0; k < 3; ++k) ob.teacher.push_back(static_cast<float>((p[k] - init[k]) / kPenPosUnit));
+  for (int k = 3; k < 7; ++k) ob.teacher.push_back(static_cast<float>(p[k]));
   const mjtNum* v = d_->qvel + hand_->pen_dof_adr();
-  for (int k = 0; k < 6; ++k) ob.teacher.push_back(static_cast<float>(std::clamp(v[k], -kVelClip, kVelClip)));
+  for (int k = 0; k < 3; ++k)
+    ob.teacher.push_back(static_cast<float>(std::clamp(v[k] / kPenVelUnit, -kVelClip, kVelClip)));
+  for (int k = 3; k < 6; ++k) ob.teacher.push_back(static_cast<float>(std::clamp(v[k], -kVelClip, kVelClip)));
   for (double g : goal_) ob.teacher.push_back(static_cast<float>(g));
   if (cfg_.privileged) ob.student = ob.teacher;
   return ob;

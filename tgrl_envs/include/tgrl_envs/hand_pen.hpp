@@ -8,8 +8,9 @@
 //   [140, 160)  the previous action (20, in [-1, 1])                   (prev_action: true)
 //   [160, 164)  the goal orientation, quaternion wxyz                  (student_goal: true)
 // The goal is a command (Gym's desired_goal, which the paper's HER agents also see), not state.
-// Teacher observation: the student's, then pen position (3), pen quaternion wxyz (4), pen linear
-// and angular velocity (6), goal quaternion (4).
+// Teacher observation: the student's, then the pen position as the offset from its start in
+// units of 2 cm (3), pen quaternion wxyz (4), pen linear velocity in units of 0.1 m/s and angular
+// velocity in rad/s (6, clipped to +-10), goal quaternion (4).
 // Reward: -d, d = the angle between the pen's axis and the goal's axis (the rotation distance
 // with the rotation about the pen's symmetry axis removed). Success: d < success_threshold at
 // the last step (Gym's convention). A pen that falls off the palm ends the episode (terminated,
