@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
   upd->add_option("--batch", batch, "sequences per update");
   upd->add_option("--lengths", lengths, "episode length (an integer) or 'tiger_door'");
   upd->add_option("--lstm", lstm, "LSTM size");
+  std::vector<int64_t> mlp;
+  int64_t obs_embed = 0;
+  upd->add_option("--mlp", mlp, "MLP head sizes (default: the algorithm's)");
+  upd->add_option("--obs-embed", obs_embed, "observation embedding size (default: the algorithm's)");
   upd->add_option("--obs", obs, "observation size (vector)");
   upd->add_option("--image", image, "C H W (image observations instead of --obs)")->expected(3);
   upd->add_option("--actions", actions, "number of discrete actions (with --continuous: Box dimension)");
@@ -48,6 +52,8 @@ int main(int argc, char** argv) {
   YAML::Node cfg;
   cfg["name"] = algo;
   cfg["net"]["lstm"] = lstm;
+  if (!mlp.empty()) cfg["net"]["mlp"] = mlp;
+  if (obs_embed > 0) cfg["net"]["obs_embed"] = obs_embed;
   auto a = tgrl::make_algorithm({os, as, 0}, tgrl::ConfigReader(cfg, "bench"));
   tgrl::ReplayConfig rc;
   rc.window = window;
