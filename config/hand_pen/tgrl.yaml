@@ -1,0 +1,42 @@
+# TGRL on hand_pen: the touch-only student (92 touch values, joint angles and velocities, previous
+# action, goal) guided by the SAC teacher trained on the privileged observation
+# (config/hand_pen/teacher.yaml -> config/hand_pen/teacher_policy.pt). The paper's alpha 3,
+# lambda_init 9, mu 3e-3, entropy 0.01, LSTM 128, action embedding 16, windows of 30 steps; the
+# networks and the budget are scaled to a 2-core CPU (a TGRL update at the paper's MLP and batch 128
+# takes ~1 s here; with these settings ~0.14 s).
+seed: 0
+threads: 1
+env:
+  name: hand_pen
+  goal_max_angle: 1.0   # the same difficulty as the teacher (README: the difficulty knob)
+teacher:
+  name: policy
+  path: config/hand_pen/teacher_policy.pt
+algo:
+  name: tgrl
+  alpha: 3.0
+  lambda_init: 9.0
+  mu: 3.0e-3
+  estimator: buffer
+  gamma: 0.9
+  tau: 0.005
+  lr: 3.0e-4
+  entropy: 0.01
+  net:
+    recurrent: true
+    lstm: 128
+    obs_embed: 64        # paper: 128 (CPU budget; see README)
+    action_embed: 16
+    mlp: [256, 256]      # paper: [512, 256, 128]
+train:
+  env_steps: 50000
+  episodes_per_iter: 10
+  updates_per_iter: 50   # paper: 1000 per 120 episodes
+  window: 30
+  batch: 32
+  start_episodes: 20
+  eval_every: 5
+  eval_episodes: 20
+  final_eval_episodes: 100
+  checkpoint_every: 10
+  checkpoint_buffer: false
