@@ -422,6 +422,21 @@ TEST(Training, DeterministicForASeed) {
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
 }
 
+// Parallel collectors: deterministic whatever the thread timing, every episode counted once.
+TEST(Training, ParallelCollectorsAreDeterministic) {
+  const auto path = write_tmp("tgrl_par.yaml", kTinyRun);
+  auto a = build_run_from_file(path, {"train.collectors=3"}, "", nullptr);
+  auto b = build_run_from_file(path, {"train.collectors=3"}, "", nullptr);
+  a.trainer->log = b.trainer->log = nullptr;
+  a.trainer->iterate(), b.trainer->iterate();
+  EXPECT_EQ(a.trainer->episodes(), 4);  // episodes_per_iter, spread over the 3 threads
+  for (int i = 0; i < 2; ++i) a.trainer->iterate(), b.trainer->iterate();
+  EXPECT_EQ(a.trainer->env_steps(), b.trainer->env_steps());
+  EXPECT_EQ(a.trainer->episodes(), b.trainer->episodes());
+  EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
+  EXPECT_THROW(build_run_from_file(path, {"train.collectors=0"}, "", nullptr), ConfigError);
+}
+
 // ---------------------------------------------------------------- learning smoke tests
 // Imitation of a state-dependent teacher on a toy buffer: every guided learner must learn it.
 class Smoke : public ::testing::TestWithParam<std::string> {};

@@ -22,12 +22,25 @@ RunSetup build_run(YAML::Node root, const std::string& source, const std::string
   if (!teacher && algo->needs_teacher())
     tsec.fail("name", "'none', but algorithm '" + algo->name() + "' needs a teacher");
   TrainConfig tc = TrainConfig::from(top.child("train"));
+  // train.collectors - 1 extra env + teacher pairs collecting in parallel threads.
+  std::vector<std::pair<std::unique_ptr<Env>, std::unique_ptr<Teacher>>> extra;
+  for (int64_t i = 1; i < tc.collectors; ++i) {
+    auto e = envs::make_env(top.child("env"));
+    auto t = envs::make_teacher(*e, top.child("teacher"));
+    extra.emplace_back(std::move(e), std::move(t));
+  }
   top.finish();
-  if (hooks.teacher) teacher = hooks.teacher(*env);
+  if (hooks.teacher && teacher) teacher = hooks.teacher(*env);  // (teacher 'none' stays none)
   if (hooks.eval_env) eval_env = hooks.eval_env(*eval_env);
+  for (size_t i = 0; i < extra.size(); ++i) {
+    auto& [e, t] = extra[i];
+    if (hooks.collector_teacher && t) t = hooks.collector_teacher(i + 1, *e);
+    if (hooks.collector_env) e = hooks.collector_env(i + 1, *e);
+  }
   if (hooks.env) env = hooks.env(*env);
   s.trainer = std::make_unique<Trainer>(tc, std::move(env), std::move(eval_env), std::move(teacher), std::move(algo),
                                         out_dir, s.seed);
+  for (auto& [e, t] : extra) s.trainer->add_collector(std::move(e), std::move(t));
   return s;
 }
 

@@ -20,10 +20,13 @@ struct RunSetup {
 /// Substitutes the training / evaluation environment and the teacher (the ROS learner puts proxies
 /// of remote sim and teacher nodes here). Each hook gets the component built locally from the same
 /// validated config (its specs size the networks) and returns its replacement; an unset hook keeps
-/// the local one.
+/// the local one. The teacher hook is called first, and only when the config has a teacher.
+/// Collector hooks get the collector's index (1 .. train.collectors - 1; 0 is the main env).
 struct RunHooks {
   std::function<std::unique_ptr<Env>(const Env& local)> env, eval_env;
   std::function<std::unique_ptr<Teacher>(const Env& local_env)> teacher;
+  std::function<std::unique_ptr<Env>(size_t index, const Env& local)> collector_env;
+  std::function<std::unique_ptr<Teacher>(size_t index, const Env& local_env)> collector_teacher;
 };
 
 /// `source` names the file for error messages. Throws ConfigError on any invalid key.

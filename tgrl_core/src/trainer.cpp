@@ -1,6 +1,7 @@
 #include "tgrl_core/trainer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +10,9 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "tgrl_core/checkpoint.hpp"
 
@@ -31,6 +34,7 @@ TrainConfig TrainConfig::from(ConfigReader r) {
   c.checkpoint_buffer = r.get_bool("checkpoint_buffer", c.checkpoint_buffer);
   c.target_success = r.get_double("target_success", c.target_success, 0.0, 1.0);
   c.stop_at_target = r.get_bool("stop_at_target", c.stop_at_target);
+  c.collectors = r.get_int("collectors", c.collectors, 1, 256);
   c.replay.capacity_steps = r.get_int("buffer_steps", c.replay.capacity_steps, 1, int64_t(1) << 40);
   c.replay.window = r.get_int("window", c.replay.window, 0, 1 << 20);
   c.replay.window_per_episode = r.get_enum("window_sampling", "steps", {"steps", "episodes"}) == "episodes";
@@ -107,13 +111,86 @@ Trainer::Trainer(TrainConfig cfg, std::unique_ptr<Env> env, std::unique_ptr<Env>
 
 double Trainer::wall() const { return wall_offset_ + (now_s() - start_time_); }
 
+void Trainer::add_collector(std::unique_ptr<Env> env, std::unique_ptr<Teacher> teacher) {
+  if (!env) throw std::invalid_argument("add_collector: no env");
+  if (algo_->needs_teacher() && !teacher)
+    throw std::invalid_argument("add_collector: algorithm '" + algo_->name() + "' needs a teacher");
+  collectors_.push_back({std::move(env), std::move(teacher)});
+}
+
+std::vector<Episode> Trainer::collect_parallel() {
+  // The iteration's episodes (seed, collecting policy) are fixed up front from the trainer's RNG,
+  // in the serial order; worker threads (the main env + each collector) take them in turn.
+  const int64_t n = cfg_.episodes_per_iter;
+  struct Job {
+    uint64_t seed;
+    bool aux;
+  };
+  std::vector<Job> jobs;
+  for (int64_t i = 0; i < n; ++i) jobs.push_back({rng_(), actor_aux_ && ((episodes_ + i) % 2 == 1)});
+  const size_t workers = collectors_.size() + 1;
+  std::vector<std::unique_ptr<Actor>> mains, auxs;
+  for (size_t w = 0; w < workers; ++w) {
+    mains.push_back(algo_->make_actor(PolicyId::Main));
+    auxs.push_back(actor_aux_ ? algo_->make_actor(PolicyId::Aux) : nullptr);
+  }
+  std::vector<Episode> out(static_cast<size_t>(n));
+  std::atomic<int64_t> next{0};
+  std::mutex mu;
+  std::exception_ptr err;
+  std::vector<std::string> drops;
+  auto work = [&](size_t w) {
+    Env& env = w == 0 ? *env_ : *collectors_[w - 1].env;
+    Teacher* teacher = w == 0 ? teacher_.get() : collectors_[w - 1].teacher.get();
+    for (int64_t i; (i = next++) < n;) {
+      uint64_t seed = jobs[i].seed;
+      for (int attempt = 0;; ++attempt) {
+        std::mt19937_64 erng(seed ^ 0xD1B54A32D192ED03ULL);  // the episode's own action RNG
+        try {
+          out[i] = run_episode(env, teacher, jobs[i].aux ? *auxs[w] : *mains[w], seed, false, erng,
+                               jobs[i].aux ? PolicyId::Aux : PolicyId::Main);
+          break;
+        } catch (const EpisodeAborted& e) {
+          std::lock_guard<std::mutex> lk(mu);
+          drops.push_back(e.what());  // dropped, never trained on; retried with a derived seed
+          if (attempt >= 9) {
+            if (!err) err = std::current_exception();
+            next = n;
+            return;
+          }
+          seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        } catch (...) {
+          std::lock_guard<std::mutex> lk(mu);
+          if (!err) err = std::current_exception();
+          next = n;
+          return;
+        }
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (auto& t : threads) t.join();
+  dropped_ += static_cast<int64_t>(drops.size());
+  if (log)
+    for (auto& d : drops) log("dropped an episode: " + d);
+  if (err) std::rethrow_exception(err);
+  for (auto& e : out) {
+    env_steps_ += e.length();
+    ++episodes_;
+  }
+  return out;
+}
+
 bool Trainer::iterate() {
   if (env_steps_ >= cfg_.env_steps) return false;
   // 1. Collect: alternate pi / pi_R by global episode count (half and half into one buffer).
   std::vector<Episode> fresh;
   evaluated_ = checkpointed_ = false;
   int aborted_in_a_row = 0;
-  for (int64_t i = 0; i < cfg_.episodes_per_iter && env_steps_ < cfg_.env_steps; ++i) {
+  if (!collectors_.empty()) fresh = collect_parallel();
+  for (int64_t i = 0; collectors_.empty() && i < cfg_.episodes_per_iter && env_steps_ < cfg_.env_steps; ++i) {
     const bool aux = actor_aux_ && (episodes_ % 2 == 1);
     const uint64_t seed = rng_();
     Episode ep;

@@ -31,6 +31,10 @@ struct TrainConfig {
   bool checkpoint_buffer = true;     // store the replay buffer too (needed for an exact resume)
   double target_success = 0.95;      // report env steps and wall time to this eval success
   bool stop_at_target = false;       // end training at the first evaluation reaching the target
+  /// Environments collecting each iteration's episodes in parallel threads (1: serial, the
+  /// reference behaviour). With more, every episode samples its actions from its own RNG seeded
+  /// from its episode seed, so a run depends on the number of collectors, never on thread timing.
+  int64_t collectors = 1;
   ReplayConfig replay;
   static TrainConfig from(ConfigReader r);
 };
@@ -61,6 +65,9 @@ class Trainer {
   /// One iteration (collect, update, dual step, maybe evaluate/checkpoint). False once the budget is spent.
   bool iterate();
   EvalResult evaluate(int64_t episodes, uint64_t seed_base);
+  /// Adds a parallel collector (an env and its teacher, which may be null for teacher-free
+  /// algorithms) next to the main env; run_setup adds train.collectors - 1 of them.
+  void add_collector(std::unique_ptr<Env> env, std::unique_ptr<Teacher> teacher);
   void save_checkpoint(const std::string& path) const;
   void load_checkpoint(const std::string& path);
   std::string checkpoint_path() const { return out_dir_ + "/checkpoint.tgrl"; }
@@ -89,6 +96,12 @@ class Trainer {
 
  private:
   void write_metrics_row(const EvalResult& ev);
+  std::vector<Episode> collect_parallel();
+  struct Collector {
+    std::unique_ptr<Env> env;
+    std::unique_ptr<Teacher> teacher;
+  };
+  std::vector<Collector> collectors_;
   void write_final(const EvalResult& ev);
   double wall() const;
   TrainConfig cfg_;
