@@ -9,13 +9,15 @@
   <arg name="num_sims" default="1" doc="number of sim + teacher namespaces (sim0 .. sim{n-1})"/>
   <arg name="mode" default="lockstep" doc="sim mode: lockstep (steps on the command for the current step id) or realtime"/>
   <arg name="out" default="$(optenv PWD /tmp)/runs/ros_$(arg env)_$(arg algo)" doc="learner output directory (absolute)"/>
-  <arg name="seed" default="0" doc="run seed (overrides the file's seed)"/>
+  <arg name="seed" default="-1" doc="run seed (-1: the file's seed)"/>
   <arg name="resume" default="false" doc="continue from OUT/checkpoint.tgrl"/>
   <arg name="in_process" default="false" doc="true: the learner runs the envs in-process (no sim nodes)"/>
+  <arg name="start_sims" default="true" doc="false: do not start sims here; they run elsewhere (launch/sim.launch)"/>
+  <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
   <arg name="record" default="false" doc="rosbag record of the step stream into OUT/steps.bag"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
 
-  <include unless="$(arg in_process)" file="$(find tgrl)/launch/include/sims.launch">
+  <include if="$(eval not arg('in_process') and arg('start_sims'))" file="$(find tgrl)/launch/include/sims.launch">
     <arg name="n" value="$(arg num_sims)"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="mode" value="$(arg mode)"/>
@@ -30,9 +32,12 @@
     <param name="resume" value="$(arg resume)"/>
     <param name="in_process" value="$(arg in_process)"/>
     <param name="num_sims" value="$(arg num_sims)"/>
+    <param name="namespaces" value="$(arg namespaces)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>
 
+  <!-- The prefix creates OUT first (the learner may not have yet). -->
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"
+        launch-prefix="bash -c 'mkdir -p $(arg out) &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
         args="-O $(arg out)/steps.bag -e '/sim[0-9]+/(observation|step_result|command|teacher/action)' /training_stats /policy_snapshot"/>
 </launch>

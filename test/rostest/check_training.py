@@ -17,7 +17,7 @@ class Training(unittest.TestCase):
         rospy.init_node("check_training", anonymous=True)
         out = rospy.get_param("~out")
         lock = threading.Lock()
-        stats, snaps, cmds, results = [], [], [], []
+        stats, snaps, cmds, results, sim1 = [], [], [], [], []
 
         def keep(lst):
             def cb(m):
@@ -29,6 +29,7 @@ class Training(unittest.TestCase):
         rospy.Subscriber("/policy_snapshot", PolicySnapshot, keep(snaps))
         rospy.Subscriber("/deploy/command", Command, keep(cmds))
         rospy.Subscriber("/deploy/step_result", EnvStepResult, keep(results))
+        rospy.Subscriber("/sim1/step_result", EnvStepResult, keep(sim1))
         final = os.path.join(out, "final_eval.json")
         deadline = time.time() + 100
         while time.time() < deadline and not rospy.is_shutdown():
@@ -45,6 +46,7 @@ class Training(unittest.TestCase):
             self.assertTrue(all(s.dropped_episodes == 0 for s in stats), "episodes were dropped")
             its = [s.iteration for s in stats]
             self.assertEqual(its, sorted(its))
+            self.assertTrue(sim1, "the second sim namespace collected nothing")
             self.assertTrue(snaps, "no policy_snapshot")
             self.assertEqual(snaps[-1].algorithm, "tgrl")
             self.assertEqual(snaps[-1].env, "tiger_door")

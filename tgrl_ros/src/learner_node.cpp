@@ -44,16 +44,43 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
     for (int i = 0; i < n; ++i) namespaces.push_back(prefix + std::to_string(i));
   }
 
+  // The hooks run inside build_run below (the teacher hook first, and only if the config has a
+  // teacher); everything they capture lives until then.
+  auto make_links = [&](const tgrl::Env& local, bool need_teacher) {
+    if (!links_.empty()) return;
+    LinkOptions o = lo;
+    o.need_teacher = need_teacher;
+    for (const auto& ns : namespaces) links_.push_back(std::make_shared<SimLink>(ns, local, o));
+  };
   tgrl::RunHooks hooks;
   if (!in_process_) {
     hooks.teacher = [&](const tgrl::Env& local) -> std::unique_ptr<tgrl::Teacher> {
-      for (const auto& ns : namespaces) links_.push_back(std::make_shared<SimLink>(ns, local, lo));
+      make_links(local, true);
       return std::make_unique<RosTeacher>(links_.front());
     };
-    hooks.env = [&](const tgrl::Env& local) { return std::make_unique<RosEnv>(links_.front(), local); };
-    hooks.eval_env = [&](const tgrl::Env& local) { return std::make_unique<RosEnv>(links_.front(), local); };
+    hooks.env = [&](const tgrl::Env& local) {
+      make_links(local, false);
+      return std::make_unique<RosEnv>(links_.front(), local);
+    };
+    hooks.collector_teacher = [&](size_t i, const tgrl::Env& local) -> std::unique_ptr<tgrl::Teacher> {
+      make_links(local, true);
+      return std::make_unique<RosTeacher>(links_.at(i));
+    };
+    hooks.collector_env = [&](size_t i, const tgrl::Env& local) {
+      make_links(local, false);
+      return std::make_unique<RosEnv>(links_.at(i), local);
+    };
+    // One collector (thread) per sim namespace.
+    const YAML::Node file_value = cfg.root["train"]["collectors"];
+    if (file_value.IsDefined() && !file_value.IsNull() && file_value.as<std::string>() != std::to_string(namespaces.size()))
+      ROS_WARN_NAMED(kLog, "train.collectors=%s replaced by the number of sim namespaces (%zu)",
+                     file_value.as<std::string>().c_str(), namespaces.size());
+    tgrl::apply_override(cfg.root, "train.collectors=" + std::to_string(namespaces.size()));
+    hooks.eval_env = [&](const tgrl::Env& local) {
+      make_links(local, false);
+      return std::make_unique<RosEnv>(links_.front(), local);
+    };
   }
-  // build_run applies the teacher hook first, so links_ exists for the env hooks.
   tgrl::RunSetup run = tgrl::build_run(cfg.root, cfg.source, out_, hooks);
   env_name_ = cfg.root["env"]["name"].as<std::string>();  // validated by build_run
   trainer_ = std::move(run.trainer);
@@ -72,7 +99,7 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   ROS_INFO_NAMED(kLog, "%s, out %s%s%s", in_process_ ? "in-process" : "through ROS", out_.c_str(),
                  in_process_ ? "" : ", sims:", ns_list.c_str());
   if (links_.size() > 1)
-    ROS_WARN_NAMED(kLog, "%zu sim namespaces given; collection is serial, only %s is used", links_.size(),
+    ROS_INFO_NAMED(kLog, "%zu sim namespaces collect in parallel threads; evaluation runs on %s", links_.size(),
                    links_.front()->ns().c_str());
 }
 

@@ -12,8 +12,10 @@
 //   ~resume                      continue from <out>/checkpoint.tgrl if it exists (default false)
 //   ~in_process                  default false
 //   ~namespaces                  sim namespaces (list or space-separated); default: ~ns_prefix +
-//                                0..~num_sims-1, i.e. [sim0]. Only the first is used for now
-//                                (the Trainer collects serially; see README).
+//                                0..~num_sims-1, i.e. [sim0]. Each collects in its own thread
+//                                (train.collectors is set to their number; evaluation uses the
+//                                first). One namespace reproduces in-process training exactly;
+//                                N namespaces reproduce in-process train.collectors=N.
 //   ~step_timeout, ~reset_timeout, ~connect_timeout   seconds (5, 10, 60)
 #pragma once
 #include <memory>
