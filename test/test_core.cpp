@@ -347,10 +347,21 @@ TEST(Config, ParseErrorNamesFileAndLine) {
 }
 
 TEST(Config, ShippedConfigsAreValid) {
-  for (auto name : {"tgrl", "tsl"}) {
-    const std::string path = std::string(TGRL_SOURCE_DIR) + "/config/tiger_door/" + name + ".yaml";
-    EXPECT_NO_THROW(build_run_from_file(path, {}, "", nullptr)) << path;
+  // Every config/<env>/<name>.yaml builds a run (env, teacher incl. shipped weights, algorithm).
+  int n = 0;
+  for (const auto& env_dir : fs::directory_iterator(std::string(TGRL_SOURCE_DIR) + "/config")) {
+    if (!env_dir.is_directory()) continue;
+    for (const auto& f : fs::directory_iterator(env_dir.path())) {
+      if (f.path().extension() != ".yaml") continue;
+      ++n;
+      try {
+        build_run_from_file(f.path().string(), {}, "", nullptr);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << f.path() << ": " << e.what();
+      }
+    }
   }
+  EXPECT_GE(n, 6);  // tiger_door: tgrl, tsl; hand_pen: teacher, tgrl, tsl, rl
 }
 
 // ---------------------------------------------------------------- checkpoints
