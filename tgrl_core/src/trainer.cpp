@@ -67,8 +67,9 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
   double agree = 0;
   for (;;) {
     ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
-    Vec d = label(o);
+    // Act before asking the teacher: a remote teacher (ROS) labels while the actor computes.
     Vec a = actor.act(o.student, deterministic, rng);
+    Vec d = label(o);
     if (agreement && env.action_spec().discrete()) {
       agree += (argmax(actor.last_distribution()) == argmax(d));
     } else if (agreement) {  // Box: mean |a - teacher mean| over the dimensions (env units)

@@ -51,6 +51,7 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
     LinkOptions o = lo;
     o.need_teacher = need_teacher;
     for (const auto& ns : namespaces) links_.push_back(std::make_shared<SimLink>(ns, local, o));
+    for (auto& l : links_) l->wait_connected();  // before the Trainer (and its wall clock) exists
   };
   tgrl::RunHooks hooks;
   if (!in_process_) {
