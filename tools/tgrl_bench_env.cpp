@@ -43,70 +43,52 @@ int main(int argc, char** argv) {
     for (auto& a : actions)
       for (auto& x : a) x = static_cast<float>((rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0);
 
+    // Each episode runs through the env's step() (observation, reward, checks), then its exact
+    // trajectory (same start state, same controls) is replayed with raw mj_step x substeps right
+    // after it, so both see the same physics work and the same machine load; resets (10
+    // settling steps each) are timed apart.
+    const mjModel* m = env.hand().model();
+    mjData* raw = mj_makeData(m);
     double best_env = 0, best_raw = 0, best_reset_ms = 1e30;
+    std::vector<double> ratios;
     int64_t drops = 0, total_episodes = 0;
     for (int rep = 0; rep < repeats; ++rep) {
-      // The env's step() (observation, reward, checks); resets (10 settling steps each) are
-      // timed apart. Each episode's start state and length are recorded, so the raw loop
-      // below simulates exactly the same trajectories: the physics work is identical and the
-      // ratio measures only what the env adds.
-      struct Start {
-        std::vector<mjtNum> qpos, qvel, act, warm, mocap_pos, mocap_quat;
-        mjtNum time;
-        int64_t first, length;
-      };
-      const mjModel* m = env.hand().model();
-      auto snapshot = [&](int64_t first) {
-        const mjData* d = env.data();
-        return Start{{d->qpos, d->qpos + m->nq}, {d->qvel, d->qvel + m->nv}, {d->act, d->act + m->na},
-                     {d->qacc_warmstart, d->qacc_warmstart + m->nv}, {d->mocap_pos, d->mocap_pos + 3 * m->nmocap},
-                     {d->mocap_quat, d->mocap_quat + 4 * m->nmocap}, d->time, first, 0};
-      };
-      std::vector<Start> episodes;
-      env.reset(rep);
-      episodes.push_back(snapshot(0));
-      double step_s = 0, reset_s = 0;
-      for (int64_t i = 0; i < steps; ++i) {
+      double env_s = 0, raw_s = 0, reset_s = 0;
+      int64_t done_steps = 0, resets = 0;
+      uint64_t seed = 1000003ULL * rep;
+      while (done_steps < steps) {
         double t0 = now_s();
-        StepResult r = env.step(actions[i % actions.size()]);
-        step_s += now_s() - t0;
-        ++episodes.back().length;
-        if (r.terminated) ++drops;
-        if ((r.terminated || r.truncated) && i + 1 < steps) {
-          t0 = now_s();
-          env.reset(rep * 1000003 + i);
-          reset_s += now_s() - t0;
-          episodes.push_back(snapshot(i + 1));
+        env.reset(seed++);
+        reset_s += now_s() - t0;
+        ++resets;
+        mj_copyData(raw, m, env.data());  // the episode's start state
+        const int64_t first = done_steps;
+        t0 = now_s();
+        for (;;) {
+          StepResult r = env.step(actions[done_steps % actions.size()]);
+          ++done_steps;
+          if (r.terminated) ++drops;
+          if (r.terminated || r.truncated || done_steps >= steps) break;
         }
-      }
-      best_env = std::max(best_env, steps / step_s);
-      if (episodes.size() > 1) best_reset_ms = std::min(best_reset_ms, 1e3 * reset_s / (episodes.size() - 1));
-      total_episodes += episodes.size();
-      // Raw: the same starts, the same controls (absolute mapping), mj_step x substeps only.
-      mjData* d = mj_makeData(m);
-      double raw_s = 0;
-      for (const Start& e : episodes) {
-        std::copy(e.qpos.begin(), e.qpos.end(), d->qpos);
-        std::copy(e.qvel.begin(), e.qvel.end(), d->qvel);
-        std::copy(e.act.begin(), e.act.end(), d->act);
-        std::copy(e.warm.begin(), e.warm.end(), d->qacc_warmstart);
-        std::copy(e.mocap_pos.begin(), e.mocap_pos.end(), d->mocap_pos);
-        std::copy(e.mocap_quat.begin(), e.mocap_quat.end(), d->mocap_quat);
-        d->time = e.time;
-        const double t0 = now_s();
-        for (int64_t i = e.first; i < e.first + e.length; ++i) {
+        env_s += now_s() - t0;
+        t0 = now_s();
+        for (int64_t i = first; i < done_steps; ++i) {
           const Vec& a = actions[i % actions.size()];
           for (int k = 0; k < m->nu; ++k) {
             const double lo = m->actuator_ctrlrange[2 * k], hi = m->actuator_ctrlrange[2 * k + 1];
-            d->ctrl[k] = 0.5 * (lo + hi) + a[k] * 0.5 * (hi - lo);
+            raw->ctrl[k] = 0.5 * (lo + hi) + a[k] * 0.5 * (hi - lo);
           }
-          for (int s = 0; s < substeps; ++s) mj_step(m, d);
+          for (int s = 0; s < substeps; ++s) mj_step(m, raw);
         }
         raw_s += now_s() - t0;
       }
-      best_raw = std::max(best_raw, steps / raw_s);
-      mj_deleteData(d);
+      total_episodes += resets;
+      best_env = std::max(best_env, done_steps / env_s);
+      best_raw = std::max(best_raw, done_steps / raw_s);
+      ratios.push_back(raw_s / env_s);
+      best_reset_ms = std::min(best_reset_ms, 1e3 * reset_s / resets);
     }
+    mj_deleteData(raw);
     std::printf("env        %.0f control steps/s (%d substeps, touch %zu sensors)\n", best_env, substeps,
                 env.hand().touch_names().size());
     if (best_reset_ms < 1e30) std::printf("reset      %.2f ms per episode (settling included)\n", best_reset_ms);
@@ -128,7 +110,9 @@ int main(int argc, char** argv) {
                   double(wins) / zero_episodes, double(drops0) / zero_episodes, final_d / zero_episodes,
                   static_cast<long long>(zero_episodes));
     }
-    std::printf("ratio env/raw: %.3f\n", best_env / best_raw);
+    std::sort(ratios.begin(), ratios.end());
+    std::printf("ratio env/raw: %.3f (median of %d interleaved measurements; min %.3f, max %.3f)\n",
+                ratios[ratios.size() / 2], repeats, ratios.front(), ratios.back());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tgrl_bench_env: %s\n", e.what());
     return 1;
