@@ -62,19 +62,19 @@ void GuidanceControl::end_iteration(const std::vector<const Episode*>& collected
 }
 
 void GuidedNetworks::build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
-                           int64_t pi_out, int64_t head_width, int64_t critic_extra) {
+                           int64_t pi_out, int64_t head_width, int64_t critic_extra, int64_t critic_groups) {
   pi = SeqNet(obs, action_in, pi_out, net);
   if (g.has_reward_critic()) {
     // heads: [soft Q^pi x2 (actors)] + for TGRL [task-only Q^pi x2, task-only Q^pi_R x2] (estimator)
     const int64_t out = (g.has_aux() ? 6 : 2) * head_width;
-    q_r = SeqNet(obs, action_in, out, net, critic_extra);
-    q_r_tgt = SeqNet(obs, action_in, out, net, critic_extra);
+    q_r = SeqNet(obs, action_in, out, net, critic_extra, critic_groups);
+    q_r_tgt = SeqNet(obs, action_in, out, net, critic_extra, critic_groups);
     hard_update(*q_r_tgt, *q_r);
     for (auto& p : q_r->parameters()) q_params.push_back(p);
   }
   if (g.has_imitation()) {
-    q_i = SeqNet(obs, action_in, 2 * head_width, net, critic_extra);
-    q_i_tgt = SeqNet(obs, action_in, 2 * head_width, net, critic_extra);
+    q_i = SeqNet(obs, action_in, 2 * head_width, net, critic_extra, critic_groups);
+    q_i_tgt = SeqNet(obs, action_in, 2 * head_width, net, critic_extra, critic_groups);
     hard_update(*q_i_tgt, *q_i);
     for (auto& p : q_i->parameters()) q_params.push_back(p);
   }

@@ -82,9 +82,10 @@ struct GuidedNetworks {
   /// Creates, in this order (so a seed gives the same weights): pi (out `pi_out`); Q_R and its
   /// target ((6 with pi_R, else 2) x head_width outputs); Q_I and its target (2 x head_width);
   /// pi_R; and the Adams. Every net takes `action_in` previous-action inputs; critics take
-  /// `critic_extra` extra head inputs (the action, for continuous critics).
+  /// `critic_extra` extra head inputs (the action, for continuous critics); `critic_groups` > 1
+  /// gives the critics that many independent MLP heads (SeqNet head_groups; head_width 1 only).
   void build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
-             int64_t pi_out, int64_t head_width, int64_t critic_extra);
+             int64_t pi_out, int64_t head_width, int64_t critic_extra, int64_t critic_groups = 1);
   ModuleList modules();
   OptimizerList optimizers();
 };

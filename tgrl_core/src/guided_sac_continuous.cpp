@@ -43,6 +43,7 @@ ContinuousSacConfig ContinuousSacConfig::from(ConfigReader& r) {
   c.teacher_std_min = r.get_double("teacher_std_min", c.teacher_std_min, 1e-4, 100.0);
   c.ce_mean = r.get_enum("ce_reduce", "mean", {"mean", "sum"}) == "mean";
   c.estimator_samples = r.get_int("estimator_samples", c.estimator_samples, 1, 256);
+  c.independent_twins = r.get_enum("critic_heads", "independent", {"independent", "shared"}) == "independent";
   return c;
 }
 
@@ -196,7 +197,7 @@ GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContex
     : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), scale_(ctx.action), n_(ctx.action.n),
       gen_(at::detail::createCPUGenerator(ctx.seed)), control_(g) {
   torch::manual_seed(ctx.seed);
-  nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_);
+  nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_, cfg.independent_twins ? 2 : 1);
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {

@@ -41,6 +41,11 @@ struct ContinuousSacConfig : SacCommonConfig {
   double teacher_std_min = 0.2;  // floor of the teacher's std in normalized units (half-ranges)
   bool ce_mean = true;           // ce_reduce: mean (true) or sum over action dimensions
   int64_t estimator_samples = 1; // actions per policy for V^p(h) in the Proposition 3 estimator
+  /// critic_heads: independent (default) gives each twin of a critic its own MLP head on the shared
+  /// encoder/LSTM, so the clipped double-Q minimum is over two independently fit estimates; shared
+  /// puts all twins on one MLP (its last layer only differs), which let the actor exploit
+  /// overestimation on the 20-D hand actions.
+  bool independent_twins = true;
   /// The paper's Shadow Hand settings: entropy 0.01, no random actions, soft values (SAC), LSTM 128,
   /// observation embedding 128, action embedding 16, MLP [512, 256, 128].
   ContinuousSacConfig();

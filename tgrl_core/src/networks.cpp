@@ -13,7 +13,8 @@ NetConfig NetConfig::from(ConfigReader r, NetConfig defaults) {
   return c;
 }
 
-SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in)
+SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in,
+                       int64_t head_groups)
     : image_(obs.is_image()), recurrent_(cfg.recurrent), lstm_size_(cfg.lstm) {
   int64_t feat = obs.size();
   if (image_) {
@@ -35,13 +36,28 @@ SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const
     head_in += cfg.lstm;
   }
   head_in += extra_in;
-  mlp_ = register_module("mlp", torch::nn::Sequential());
-  for (auto h : cfg.mlp) {
-    mlp_->push_back(torch::nn::Linear(head_in, h));
-    mlp_->push_back(torch::nn::ReLU());
-    head_in = h;
+  if (head_groups < 1 || out % head_groups != 0)
+    throw std::invalid_argument("SeqNet: " + std::to_string(out) + " outputs do not split into " +
+                                std::to_string(head_groups) + " head groups");
+  for (int64_t g = 0; g < head_groups; ++g) {
+    int64_t in = head_in;
+    auto mlp = register_module(g == 0 ? std::string("mlp") : "mlp" + std::to_string(g), torch::nn::Sequential());
+    for (auto h : cfg.mlp) {
+      mlp->push_back(torch::nn::Linear(in, h));
+      mlp->push_back(torch::nn::ReLU());
+      in = h;
+    }
+    mlp->push_back(torch::nn::Linear(in, out / head_groups));
+    mlps_.push_back(mlp);
   }
-  mlp_->push_back(torch::nn::Linear(head_in, out));
+}
+
+torch::Tensor SeqNetImpl::run_mlp(const torch::Tensor& x) {
+  if (mlps_.size() == 1) return mlps_[0]->forward(x);
+  std::vector<torch::Tensor> outs;
+  for (auto& m : mlps_) outs.push_back(m->forward(x));
+  // [R, out/G] x G -> [R, out/G, G] -> [R, out]: column j from head j % G
+  return torch::stack(outs, 2).reshape({x.size(0), -1});
 }
 
 torch::Tensor SeqNetImpl::encode_conv(const torch::Tensor& obs) {
@@ -54,11 +70,11 @@ torch::Tensor SeqNetImpl::head_input(const torch::Tensor& rnn_out, const torch::
 }
 
 torch::Tensor SeqNetImpl::head(const torch::Tensor& rnn_out, const torch::Tensor& feat) {
-  return mlp_->forward(head_input(rnn_out, feat));
+  return run_mlp(head_input(rnn_out, feat));
 }
 
 torch::Tensor SeqNetImpl::head_with(const torch::Tensor& trunk_rows, const torch::Tensor& extra) {
-  return mlp_->forward(extra.defined() ? torch::cat({trunk_rows, extra}, 1) : trunk_rows);
+  return run_mlp(extra.defined() ? torch::cat({trunk_rows, extra}, 1) : trunk_rows);
 }
 
 // LSTM over a packed (time-major, longest-first) batch with our own loop: libtorch 1.13's
@@ -94,10 +110,11 @@ torch::Tensor SeqNetImpl::packed_lstm(const torch::Tensor& x, const torch::Tenso
 }
 
 void SeqNetImpl::set_head_requires_grad(bool on) {
-  for (auto& p : mlp_->parameters()) p.requires_grad_(on);
+  for (auto& m : mlps_)
+    for (auto& p : m->parameters()) p.requires_grad_(on);
 }
 
-torch::Tensor SeqNetImpl::forward(const PackedInput& in) { return mlp_->forward(trunk(in)); }
+torch::Tensor SeqNetImpl::forward(const PackedInput& in) { return run_mlp(trunk(in)); }
 
 torch::Tensor SeqNetImpl::trunk(const PackedInput& in) {
   auto feat = encode_conv(in.obs);

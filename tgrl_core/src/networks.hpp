@@ -35,7 +35,11 @@ struct PackedInput {
 class SeqNetImpl : public torch::nn::Module {
  public:
   /// `extra_in` > 0: the MLP head also takes that many extra inputs (see head_with).
-  SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in = 0);
+  /// `head_groups` > 1: that many independent MLP heads on the shared trunk, output column j
+  /// coming from head j % head_groups (so twin critic columns 2k, 2k+1 come from different MLPs
+  /// and clipped double-Q takes the minimum of two independently fit estimates).
+  SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const NetConfig& cfg, int64_t extra_in = 0,
+             int64_t head_groups = 1);
   /// Whole packed batch -> [N, out], zero initial state, no compute on padding (no extra input).
   torch::Tensor forward(const PackedInput& in);
   /// The MLP head's history input [h_t, enc_cur(o_t)] for every position: [N, F].
@@ -55,12 +59,13 @@ class SeqNetImpl : public torch::nn::Module {
   torch::Tensor packed_lstm(const torch::Tensor& x, const torch::Tensor& batch_sizes);
   torch::Tensor head_input(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
   torch::Tensor head(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
+  torch::Tensor run_mlp(const torch::Tensor& x);
   bool image_, recurrent_;
   int64_t lstm_size_;
   torch::nn::Sequential conv_{nullptr};
   torch::nn::Linear obs_fc_{nullptr}, cur_fc_{nullptr}, act_fc_{nullptr};
   torch::nn::LSTM lstm_{nullptr};
-  torch::nn::Sequential mlp_{nullptr};
+  std::vector<torch::nn::Sequential> mlps_;  // head_groups MLPs ("mlp", "mlp1", ...)
 };
 TORCH_MODULE(SeqNet);
 
