@@ -25,6 +25,10 @@
   <exec_depend>python3-rosbag</exec_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <!-- replay.launch: robot_state_publisher, rviz, scripts/touch_markers.py (rospy) -->
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rospy</exec_depend>
 
   <!-- System libraries (rosdep keys) -->
   <depend>eigen</depend>
@@ -41,6 +45,9 @@
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- rviz_replay.test: Xvfb's framebuffer file, saved as PNG with PIL -->
+  <test_depend>xvfb</test_depend>
+  <test_depend>python3-pil</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 

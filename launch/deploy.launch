@@ -10,7 +10,7 @@
   <arg name="rate" default="25" doc="control rate of the real-time sim in Hz"/>
   <arg name="seed" default="0" doc="seed of the sim's first episode (then +1 per episode)"/>
   <arg name="teacher" default="true" doc="also run the teacher node (labels for eval_bag.py agreement)"/>
-  <arg name="record" default="false" doc="rosbag record of the step stream"/>
+  <arg name="record" default="false" doc="rosbag record of the step stream (and the hand topics for hand_pen)"/>
   <arg name="bag" default="$(optenv PWD /tmp)/deploy.bag" doc="bag path when record is true"/>
 
   <group ns="sim0">
@@ -32,5 +32,5 @@
     </node>
   </group>
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"
-        args="-O $(arg bag) /sim0/observation /sim0/step_result /sim0/command /sim0/teacher/action"/>
+        args="-O $(arg bag) /sim0/observation /sim0/step_result /sim0/command /sim0/teacher/action /sim0/joint_states /sim0/tactile /sim0/privileged/pen_pose /sim0/privileged/goal_pose /tf"/>
 </launch>

@@ -14,7 +14,7 @@
   <arg name="in_process" default="false" doc="true: the learner runs the envs in-process (no sim nodes)"/>
   <arg name="start_sims" default="true" doc="false: do not start sims here; they run elsewhere (launch/sim.launch)"/>
   <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
-  <arg name="record" default="false" doc="rosbag record of the step stream into OUT/steps.bag"/>
+  <arg name="record" default="false" doc="rosbag record of the step stream (and for hand_pen joint_states, tactile, pen/goal poses, tf) into OUT/steps.bag"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
 
   <include if="$(eval not arg('in_process') and arg('start_sims'))" file="$(find tgrl)/launch/include/sims.launch">
@@ -39,5 +39,5 @@
   <!-- The prefix creates OUT first (the learner may not have yet). -->
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"
         launch-prefix="bash -c 'mkdir -p $(arg out) &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
-        args="-O $(arg out)/steps.bag -e '/sim[0-9]+/(observation|step_result|command|teacher/action)' /training_stats /policy_snapshot"/>
+        args="-O $(arg out)/steps.bag -e '/sim[0-9]+/(observation|step_result|command|teacher/action|joint_states|tactile|privileged/(pen|goal)_pose)|/training_stats|/policy_snapshot|/tf'"/>
 </launch>

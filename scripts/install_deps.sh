@@ -22,6 +22,8 @@ PKGS=(
   libyaml-cpp-dev libcli11-dev libpng-dev
   # tests, benchmarks, plots, headless rendering
   libgtest-dev libgmock-dev googletest libbenchmark-dev python3-matplotlib python3-numpy python3-yaml xvfb
+  python3-pil  # rviz_replay.test saves the Xvfb screen as PNG
+  python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs  # scripts/touch_markers.py, rostests
 )
 $SUDO apt-get update -qq
 # Only ask apt for what is not installed yet (fast re-runs).

@@ -7,6 +7,7 @@ add_library(tgrl_ros_base STATIC
   ${TGRL_ROS_DIR}/src/convert.cpp
   ${TGRL_ROS_DIR}/src/node_config.cpp
   ${TGRL_ROS_DIR}/src/sim_node.cpp
+  ${TGRL_ROS_DIR}/src/hand_publisher.cpp
   ${TGRL_ROS_DIR}/src/teacher_node.cpp
 )
 target_include_directories(tgrl_ros_base PUBLIC ${TGRL_ROS_DIR}/include ${catkin_INCLUDE_DIRS})
@@ -35,8 +36,8 @@ target_link_libraries(learner_node tgrl_ros)
 target_link_libraries(policy_node tgrl_ros)
 
 install(TARGETS ${TGRL_NODES} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/eval_bag.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/eval_bag.py scripts/touch_markers.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING AND TGRL_BUILD_TESTS)
   find_package(rostest REQUIRED)
@@ -44,4 +45,6 @@ if(CATKIN_ENABLE_TESTING AND TGRL_BUILD_TESTS)
   add_rostest(test/rostest/sim_teacher_contract.test DEPENDENCIES sim_node teacher_node)
   add_rostest(test/rostest/train_smoke.test DEPENDENCIES sim_node teacher_node learner_node policy_node)
   add_rostest(test/rostest/bag_eval.test DEPENDENCIES sim_node teacher_node)
+  # Xvfb + rviz + robot_state_publisher; the screenshot goes to /tmp/tgrl_rviz_replay.png.
+  add_rostest(test/rostest/rviz_replay.test DEPENDENCIES sim_node)
 endif()

@@ -25,6 +25,60 @@ std_msgs::Header make_header(const std::string& frame_id) {
   return h;
 }
 
+sensor_msgs::JointState to_joint_state(const std::vector<std::string>& names, const double* pos,
+                                       const double* vel, const std_msgs::Header& header) {
+  sensor_msgs::JointState m;
+  m.header = header;
+  m.name = names;
+  m.position.assign(pos, pos + names.size());
+  if (vel) m.velocity.assign(vel, vel + names.size());
+  return m;
+}
+
+tgrl::TactileArray to_tactile(const std::vector<std::string>& names, const double* values, const double* xyz,
+                              const std_msgs::Header& header) {
+  tgrl::TactileArray m;
+  m.header = header;
+  m.names = names;
+  m.values.resize(names.size());
+  for (size_t i = 0; i < names.size(); ++i) m.values[i] = static_cast<float>(values[i]);
+  if (xyz) {
+    m.positions.resize(names.size());
+    for (size_t i = 0; i < names.size(); ++i) {
+      m.positions[i].x = xyz[3 * i];
+      m.positions[i].y = xyz[3 * i + 1];
+      m.positions[i].z = xyz[3 * i + 2];
+    }
+  }
+  return m;
+}
+
+geometry_msgs::Pose to_pose(const double* xyz, const double* q) {
+  geometry_msgs::Pose p;
+  p.position.x = xyz[0];
+  p.position.y = xyz[1];
+  p.position.z = xyz[2];
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double s = n > 0 ? 1.0 / n : 0.0;
+  p.orientation.w = n > 0 ? q[0] * s : 1.0;
+  p.orientation.x = q[1] * s;
+  p.orientation.y = q[2] * s;
+  p.orientation.z = q[3] * s;
+  return p;
+}
+
+geometry_msgs::TransformStamped to_transform(const geometry_msgs::Pose& pose, const std_msgs::Header& header,
+                                             const std::string& child_frame) {
+  geometry_msgs::TransformStamped t;
+  t.header = header;
+  t.child_frame_id = child_frame;
+  t.transform.translation.x = pose.position.x;
+  t.transform.translation.y = pose.position.y;
+  t.transform.translation.z = pose.position.z;
+  t.transform.rotation = pose.orientation;
+  return t;
+}
+
 void check_finite(const float* v, size_t n, const std::string& what) {
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i])) bad(what + "[" + std::to_string(i) + "] is not finite");

@@ -36,11 +36,17 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   result_pub_ = nh_.advertise<tgrl::EnvStepResult>("step_result", 100);
   cmd_sub_ = nh_.subscribe("command", 100, &SimNode::on_command, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset", &SimNode::on_reset, this);
+  if (const auto* hand = dynamic_cast<const tgrl::envs::HandPen*>(env_.get()))
+    hand_ = std::make_unique<HandPublisher>(nh_, *hand, frame_id_);
   if (mode_ == Mode::Realtime) timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &SimNode::on_timer, this);
   ROS_INFO_NAMED(kLog, "env %s: student obs %ld values, teacher obs %ld, %s actions (%ld), mode %s%s",
                  env_->name().c_str(), static_cast<long>(student_spec_.size()), static_cast<long>(teacher_spec_.size()),
                  action_spec_.discrete() ? "discrete" : "box", static_cast<long>(action_spec_.n), mode.c_str(),
                  mode_ == Mode::Realtime ? (" at " + std::to_string(rate) + " Hz").c_str() : "");
+}
+
+void SimNode::publish_extras(const tgrl::Env& env, const ros::Time& stamp) {
+  if (hand_) hand_->publish(static_cast<const tgrl::envs::HandPen&>(env), stamp);
 }
 
 void SimNode::publish_observation(const tgrl::Observation& o, const std_msgs::Header& h) {

@@ -5,13 +5,18 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/JointState.h>
 #include <std_msgs/Header.h>
 
 #include "tgrl/ActionDistribution.h"
 #include "tgrl/Command.h"
 #include "tgrl/EnvObservation.h"
 #include "tgrl/EnvStepResult.h"
+#include "tgrl/TactileArray.h"
 #include "tgrl_core/types.hpp"
 
 namespace tgrl_ros {
@@ -34,6 +39,18 @@ tgrl::EnvObservation to_msg(const tgrl::Vec& data, const tgrl::ObsSpec& spec, co
 tgrl::EnvStepResult to_msg(const tgrl::StepResult& r, const StepIndex& acted_on, const std_msgs::Header& header);
 tgrl::ActionDistribution to_msg(const tgrl::ActionDist& d, uint64_t step_id, const std_msgs::Header& header);
 tgrl::Command to_command(const tgrl::Vec& action, uint64_t step_id, const std_msgs::Header& header);
+
+// ---- robot-side messages (the Shadow Hand's; plain arrays, so no env type leaks in) ----
+/// names.size() values are read from `pos` and `vel` (vel may be null: no velocities).
+sensor_msgs::JointState to_joint_state(const std::vector<std::string>& names, const double* pos,
+                                       const double* vel, const std_msgs::Header& header);
+/// names.size() values, and as many xyz triples from `xyz` (null: positions left empty).
+tgrl::TactileArray to_tactile(const std::vector<std::string>& names, const double* values, const double* xyz,
+                              const std_msgs::Header& header);
+/// Position xyz and quaternion wxyz (MuJoCo's order; normalised here) -> ROS pose (xyzw).
+geometry_msgs::Pose to_pose(const double* xyz, const double* quat_wxyz);
+geometry_msgs::TransformStamped to_transform(const geometry_msgs::Pose& pose, const std_msgs::Header& header,
+                                             const std::string& child_frame);
 
 // ---- message -> core (validated; throw tgrl::InvalidInput) ----
 /// Checks `shape` (if given) equals the spec, the size, and that every value is finite.

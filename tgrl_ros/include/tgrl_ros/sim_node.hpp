@@ -12,6 +12,8 @@
 //              reset service still works).
 //   ~rate      realtime rate in Hz (default 25)
 //   ~frame_id  header frame id (default "world")
+// For hand_pen it also publishes joint_states, tactile, privileged/{pen,goal}_pose and tf, and sets
+// robot_description (tgrl_ros/hand_publisher.hpp).
 // Malformed commands (size, NaN/Inf, out of range) are refused with a throttled warning; the node
 // never dies of a message.
 #pragma once
@@ -26,6 +28,7 @@
 #include "tgrl/Reset.h"
 #include "tgrl_core/env.hpp"
 #include "tgrl_ros/convert.hpp"
+#include "tgrl_ros/hand_publisher.hpp"
 
 namespace tgrl_ros {
 
@@ -40,11 +43,8 @@ class SimNode {
  protected:
   /// Hook for env-specific topics, called after every reset and step with the same stamp as the
   /// observation: the Shadow Hand's joint_states, tactile, privileged pen/goal poses and tf go here
-  /// (a subclass, or a registry of publishers keyed by env name).
-  virtual void publish_extras(const tgrl::Env& env, const ros::Time& stamp) {
-    (void)env;
-    (void)stamp;
-  }
+  /// (HandPublisher, made by the constructor when the env is a tgrl::envs::HandPen).
+  virtual void publish_extras(const tgrl::Env& env, const ros::Time& stamp);
 
  private:
   bool on_reset(tgrl::Reset::Request& req, tgrl::Reset::Response& res);
@@ -65,6 +65,7 @@ class SimNode {
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_;
   ros::Timer timer_;
+  std::unique_ptr<HandPublisher> hand_;  // env hand_pen only
 
   bool active_ = false;          // an episode is running (reset done, not ended)
   bool started_ = false;         // at least one episode was started
