@@ -42,3 +42,4 @@ train:
   eval_episodes: 20
   final_eval_episodes: 100
   checkpoint_every: 10
+  stop_at_target: true   # end at the first 20-episode evaluation >= 95%, then the 100-episode final eval
