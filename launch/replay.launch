@@ -14,8 +14,10 @@
   <arg name="urdf" default="$(find tgrl)/urdf/shadow_hand.urdf" doc="hand URDF for robot_state_publisher"/>
 
   <param name="/use_sim_time" value="true"/>
-  <node name="play" pkg="rosbag" type="play" output="screen"
-        args="--clock -d 2 -r $(arg rate) $(eval '-l ' if arg('loop') else '') $(arg bag)"/>
+  <node unless="$(arg loop)" name="play" pkg="rosbag" type="play" output="screen"
+        args="--clock -d 2 -r $(arg rate) $(arg bag)"/>
+  <node if="$(arg loop)" name="play" pkg="rosbag" type="play" output="screen"
+        args="--clock -d 2 -l -r $(arg rate) $(arg bag)"/>
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(arg urdf)"/>
     <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
