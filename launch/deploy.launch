@@ -10,6 +10,7 @@
   <arg name="rate" default="25" doc="control rate of the real-time sim in Hz"/>
   <arg name="seed" default="0" doc="seed of the sim's first episode (then +1 per episode)"/>
   <arg name="teacher" default="true" doc="also run the teacher node (labels for eval_bag.py agreement)"/>
+  <arg name="inputs" default="observation" doc="policy inputs: observation (the sim's student observation) or sensors (hand_pen: joint_states + tactile + goal, as on a robot)"/>
   <arg name="record" default="false" doc="rosbag record of the step stream (and the hand topics for hand_pen)"/>
   <arg name="bag" default="$(optenv PWD /tmp)/deploy.bag" doc="bag path when record is true"/>
 
@@ -29,6 +30,8 @@
       <param name="config" value="$(arg config)"/>
       <param name="overrides" value="$(arg overrides)"/>
       <param name="policy" value="$(arg policy)"/>
+      <param name="inputs" value="$(arg inputs)"/>
+      <remap from="goal" to="privileged/goal_pose"/>
     </node>
   </group>
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"

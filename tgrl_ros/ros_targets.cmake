@@ -47,4 +47,5 @@ if(CATKIN_ENABLE_TESTING AND TGRL_BUILD_TESTS)
   add_rostest(test/rostest/bag_eval.test DEPENDENCIES sim_node teacher_node)
   # Xvfb + rviz + robot_state_publisher; the screenshot goes to /tmp/tgrl_rviz_replay.png.
   add_rostest(test/rostest/rviz_replay.test DEPENDENCIES sim_node)
+  add_rostest(test/rostest/hand_policy_sensors.test DEPENDENCIES sim_node policy_node)
 endif()

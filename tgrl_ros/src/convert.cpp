@@ -1,5 +1,6 @@
 #include "tgrl_ros/convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -77,6 +78,46 @@ geometry_msgs::TransformStamped to_transform(const geometry_msgs::Pose& pose, co
   t.transform.translation.z = pose.position.z;
   t.transform.rotation = pose.orientation;
   return t;
+}
+
+tgrl::Vec hand_student_obs(const tgrl::TactileArray& tactile, const sensor_msgs::JointState& joints,
+                           const geometry_msgs::Pose& goal, const tgrl::Vec& prev_action,
+                           const tgrl::envs::HandPenConfig& cfg, const std::vector<std::string>& joint_names,
+                           size_t n_touch) {
+  constexpr double kVelClip = 10.0;  // HandPen's clip of joint velocities
+  if (tactile.values.size() != n_touch)
+    bad("tactile: " + std::to_string(tactile.values.size()) + " values, expected " + std::to_string(n_touch));
+  check_finite(tactile.values.data(), tactile.values.size(), "tactile.values");
+  if (joints.position.size() != joints.name.size() || (cfg.velocities && joints.velocity.size() != joints.name.size()))
+    bad("joint_states: " + std::to_string(joints.name.size()) + " names, " + std::to_string(joints.position.size()) +
+        " positions, " + std::to_string(joints.velocity.size()) + " velocities");
+  std::vector<size_t> idx(joint_names.size());
+  for (size_t j = 0; j < joint_names.size(); ++j) {
+    size_t k = 0;
+    while (k < joints.name.size() && joints.name[k] != joint_names[j]) ++k;
+    if (k == joints.name.size()) bad("joint_states: no joint " + joint_names[j]);
+    if (!std::isfinite(joints.position[k]) || (cfg.velocities && !std::isfinite(joints.velocity[k])))
+      bad("joint_states: " + joint_names[j] + " is not finite");
+    idx[j] = k;
+  }
+  const double q[4] = {goal.orientation.w, goal.orientation.x, goal.orientation.y, goal.orientation.z};
+  for (double v : q)
+    if (!std::isfinite(v)) bad("goal: orientation is not finite");
+  tgrl::Vec o;
+  for (float f : tactile.values) {
+    switch (cfg.touch) {
+      case tgrl::envs::HandPenConfig::Touch::Raw: o.push_back(f); break;
+      case tgrl::envs::HandPenConfig::Touch::Log: o.push_back(static_cast<float>(std::log1p(std::max(0.0, double(f))))); break;
+      case tgrl::envs::HandPenConfig::Touch::Boolean: o.push_back(f > 0.0f ? 1.0f : 0.0f); break;
+    }
+  }
+  for (size_t k : idx) o.push_back(static_cast<float>(joints.position[k]));
+  if (cfg.velocities)
+    for (size_t k : idx) o.push_back(static_cast<float>(std::clamp(joints.velocity[k], -kVelClip, kVelClip)));
+  if (cfg.prev_action) o.insert(o.end(), prev_action.begin(), prev_action.end());
+  if (cfg.student_goal)
+    for (double v : q) o.push_back(static_cast<float>(v));
+  return o;
 }
 
 void check_finite(const float* v, size_t n, const std::string& what) {

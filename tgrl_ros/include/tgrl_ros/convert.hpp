@@ -18,6 +18,7 @@
 #include "tgrl/EnvStepResult.h"
 #include "tgrl/TactileArray.h"
 #include "tgrl_core/types.hpp"
+#include "tgrl_envs/hand_pen.hpp"
 
 namespace tgrl_ros {
 
@@ -63,6 +64,16 @@ tgrl::ActionDist from_msg(const tgrl::ActionDistribution& m, const tgrl::ActionS
 tgrl::Vec from_msg(const tgrl::Command& m, const tgrl::ActionSpec& spec);
 /// Reward, flags (obs left empty: it arrives as its own EnvObservation). Checks the reward is finite.
 tgrl::StepResult from_msg(const tgrl::EnvStepResult& m);
+
+/// The hand_pen student observation from the robot-side topics, in HandPen's layout for `cfg`
+/// (touch per cfg.touch, joint positions, velocities clipped to +-10, `prev_action`, goal
+/// quaternion wxyz): what a policy on the robot sees. `joints` is matched by name against
+/// `joint_names` (any order); `tactile` must hold `n_touch` values. Throws InvalidInput for a
+/// missing joint, a wrong size or a non-finite value.
+tgrl::Vec hand_student_obs(const tgrl::TactileArray& tactile, const sensor_msgs::JointState& joints,
+                           const geometry_msgs::Pose& goal, const tgrl::Vec& prev_action,
+                           const tgrl::envs::HandPenConfig& cfg, const std::vector<std::string>& joint_names,
+                           size_t n_touch);
 
 /// Throws InvalidInput naming `what` unless all n values are finite.
 void check_finite(const float* v, size_t n, const std::string& what);

@@ -6,7 +6,17 @@
 // networks), ~policy (snapshot.tgrl or checkpoint.tgrl of a run; empty: wait for policy_snapshot),
 // ~deterministic (default true: the policy's mode), ~seed (sampling RNG).
 // The recurrent state is reset at the first observation of every episode; no command is sent for
-// an observation that ends its episode. For the hand it will subscribe to joint_states + tactile.
+// an observation that ends its episode.
+// ~inputs: observation (default) | sensors (hand_pen only: the robot's topics, no sim step ids)
+//   sensors: subscribes joint_states (sensor_msgs/JointState), tactile (tgrl/TactileArray) and
+//   goal (geometry_msgs/PoseStamped; deploy.launch remaps it to privileged/goal_pose) and
+//   assembles the student observation in HandPen's layout (hand_student_obs in convert.hpp): touch
+//   per env.touch, joints, velocities, its own previous action, the goal. It acts on each tactile
+//   message whose stamp is within ~sync_tolerance (0.02 s) of the latest joint_states. A new goal
+//   starts a new episode (recurrent state and previous action reset). Commands carry step id
+//   2^64-1 (a real-time sim takes them as the latest command; lockstep needs ~inputs observation).
+//   Each assembled observation is also published on ~student_observation (EnvObservation), also
+//   without a loaded policy (the rostest compares it with the sim's own observation).
 #pragma once
 #include <memory>
 #include <random>
@@ -14,7 +24,11 @@
 
 #include <ros/ros.h>
 
+#include <geometry_msgs/PoseStamped.h>
+#include <sensor_msgs/JointState.h>
+
 #include "tgrl/EnvObservation.h"
+#include "tgrl/TactileArray.h"
 #include "tgrl/PolicySnapshot.h"
 #include "tgrl_core/algorithm.hpp"
 #include "tgrl_core/env.hpp"
@@ -30,6 +44,7 @@ class PolicyNode {
  private:
   void on_observation(const tgrl::EnvObservation::ConstPtr& msg);
   void on_snapshot(const tgrl::PolicySnapshot::ConstPtr& msg);
+  void on_tactile(const tgrl::TactileArray::ConstPtr& msg);
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<tgrl::Env> env_;  // for its specs
@@ -48,6 +63,16 @@ class PolicyNode {
   tgrl::Vec last_action_;
   ros::Subscriber obs_sub_, snap_sub_;
   ros::Publisher cmd_pub_;
+  // ~inputs sensors (hand_pen)
+  bool sensors_ = false;
+  double sync_tolerance_ = 0.02;
+  sensor_msgs::JointState::ConstPtr joints_;
+  geometry_msgs::PoseStamped::ConstPtr goal_;
+  geometry_msgs::Pose episode_goal_;
+  tgrl::Vec prev_action_;
+  uint64_t sensor_steps_ = 0;
+  ros::Subscriber joints_sub_, tactile_sub_, goal_sub_;
+  ros::Publisher student_obs_pub_;
   uint64_t rejected_ = 0;
 };
 
