@@ -37,6 +37,10 @@ case "${WITH_ROS^^}" in
       echo "[build.sh] stale workspace cache for another path: wiping $WS/build and $WS/devel"
       rm -rf "$WS/build" "$WS/devel"
     fi
+    # catkin writes the test environment (build/catkin_generated/env_cached.sh) at configure time
+    # and puts only folders that already exist on PYTHONPATH; on a fresh workspace the generated
+    # message modules' folder does not exist yet, so rostests could not `import tgrl.msg`.
+    mkdir -p "$WS/devel/lib/python3/dist-packages"
     echo "[build.sh] catkin workspace $WS (src/tgrl -> $ROOT), -j$JOBS"
     catkin_make -C "$WS" -DCMAKE_BUILD_TYPE=Release -DTGRL_WITH_ROS=ON \
       -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@" -j"$JOBS"
