@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "random_bits.hpp"
+
 namespace tgrl::envs {
 
 namespace {
@@ -16,7 +18,6 @@ constexpr double kVelClip = 10.0;    // clip of velocities in the observation (r
 constexpr double kPenPosUnit = 0.02; // m: pen position offsets in the teacher observation
 constexpr double kPenVelUnit = 0.1;  // m/s: pen linear velocity in the teacher observation
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
 double standard_normal(std::mt19937_64& rng) {
   const double u1 = 1.0 - uniform01(rng), u2 = uniform01(rng);

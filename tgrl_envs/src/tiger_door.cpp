@@ -5,6 +5,8 @@
 #include <deque>
 #include <stdexcept>
 
+#include "random_bits.hpp"
+
 namespace tgrl::envs {
 
 namespace {
@@ -32,12 +34,6 @@ Rgb cell_colour(GridCell c, GridCell agent, bool lit, int goal) {
   for (int d = 0; d < 2; ++d)
     if (c == TigerDoor::kDoors[d]) return !lit ? kDoorUnknown : (d == goal ? kGoalColour : kTrapColour);
   return kFloor;
-}
-
-// Random numbers from raw generator bits rather than <random> distributions, whose algorithms
-// differ between standard libraries: a seed then gives the same episode everywhere.
-double uniform01(std::mt19937_64& rng) {  // in [0, 1)
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
 // Fills `out` with standard normal samples (Box-Muller, both values of each pair used).

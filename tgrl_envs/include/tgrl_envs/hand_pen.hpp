@@ -64,9 +64,15 @@ class HandPen : public Env {
   HandPen(const HandPen&) = delete;
   HandPen& operator=(const HandPen&) = delete;
 
+  /// Values the teacher observation adds to the student's: pen position, quaternion, linear and
+  /// angular velocity, goal quaternion.
+  static constexpr int kPrivilegedSize = 3 + 4 + 6 + 4;
+
   std::string name() const override { return "hand_pen"; }
-  ObsSpec student_obs_spec() const override { return {{cfg_.privileged ? student_size_ + 17 : student_size_}}; }
-  ObsSpec teacher_obs_spec() const override { return {{student_size_ + 17}}; }
+  ObsSpec student_obs_spec() const override {
+    return {{cfg_.privileged ? student_size_ + kPrivilegedSize : student_size_}};
+  }
+  ObsSpec teacher_obs_spec() const override { return {{student_size_ + kPrivilegedSize}}; }
   ActionSpec action_spec() const override;
   int max_steps() const override { return cfg_.max_steps; }
   Observation reset(uint64_t seed) override;
