@@ -16,6 +16,7 @@
   <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
   <arg name="record" default="false" doc="rosbag record of the step stream (and for hand_pen joint_states, tactile, pen/goal poses, tf) into OUT/steps.bag"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
+  <arg name="defer_labels" default="true" doc="true: the learner acts on each observation at once and collects the episode's teacher labels at its end (teacher off the critical path); false: it waits for each step's label"/>
 
   <include if="$(eval not arg('in_process') and arg('start_sims'))" file="$(find tgrl)/launch/include/sims.launch">
     <arg name="n" value="$(arg num_sims)"/>
@@ -34,6 +35,7 @@
     <param name="num_sims" value="$(arg num_sims)"/>
     <param name="namespaces" value="$(arg namespaces)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="defer_labels" value="$(arg defer_labels)"/>
   </node>
 
   <!-- The prefix creates OUT first (the learner may not have yet). -->

@@ -5,6 +5,8 @@
 # (identical metrics.csv apart from wall-clock columns).
 #   scripts/ros_vs_inprocess.sh [CONFIG] [STEPS] [extra key=value overrides...]
 # TGRL_SIMS=N (default 1): N sim namespaces vs in-process train.collectors=N.
+# TGRL_DEFER=false: the learner waits for each step's teacher label (default true: labels are
+# collected at the end of each episode, the teacher off the critical path).
 # Needs the catkin workspace (scripts/build.sh). Prints one line per way and the ratio.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)
@@ -20,7 +22,7 @@ OV="train.collectors=$SIMS train.env_steps=$STEPS train.updates_per_iter=0 train
 "$ROOT/.ws/devel/lib/tgrl/tgrl_train" --config "$CONFIG" --out "$OUT/inproc" $OV > "$OUT/inproc.log" 2>&1
 # roslaunch starts its own master on a private port (not disturbing any running ROS graph).
 ROS_MASTER_URI=http://localhost:${TGRL_ROS_PORT:-11399} roslaunch tgrl train.launch config:="$CONFIG" \
-  out:="$OUT/ros" overrides:="$OV" num_sims:="$SIMS" > "$OUT/ros.log" 2>&1
+  out:="$OUT/ros" overrides:="$OV" num_sims:="$SIMS" defer_labels:="${TGRL_DEFER:-true}" > "$OUT/ros.log" 2>&1
 python3 - "$OUT" <<'PY'
 import csv, json, sys
 out = sys.argv[1]

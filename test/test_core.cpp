@@ -13,6 +13,7 @@
 #include "tgrl_core/config.hpp"
 #include "tgrl_core/lagrange.hpp"
 #include "tgrl_core/replay_buffer.hpp"
+#include "tgrl_envs/registry.hpp"
 
 using namespace tgrl;
 namespace fs = std::filesystem;
@@ -446,6 +447,86 @@ TEST(Training, ParallelCollectorsAreDeterministic) {
   EXPECT_EQ(a.trainer->episodes(), b.trainer->episodes());
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
   EXPECT_THROW(build_run_from_file(path, {"train.collectors=0"}, "", nullptr), ConfigError);
+}
+
+// A deferred teacher (the ROS teacher node's shape) gives the same episode as asking per step;
+// a missing label aborts the episode instead of training on it.
+namespace {
+class DeferredTeacher : public Teacher {
+ public:
+  DeferredTeacher(Teacher& inner, int drop) : inner_(inner), drop_(drop) {}
+  void reset(uint64_t seed) override {
+    inner_.reset(seed);
+    seen_.clear();
+  }
+  ActionDist act(const Vec&) override { return {}; }  // never called: deferred
+
+  bool deferred() const override { return true; }
+  std::vector<ActionDist> episode_labels(size_t n) override {
+    std::vector<ActionDist> out;
+    for (size_t i = 0; i + drop_ < n; ++i) out.push_back(inner_.act(seen_.at(i)));
+    return out;
+  }
+  std::vector<Vec> seen_;
+
+ private:
+  Teacher& inner_;
+  size_t drop_;
+};
+// Hands the deferred teacher the privileged observations (a ROS sim sends them to the teacher node).
+class RecordingEnv : public Env {
+ public:
+  RecordingEnv(Env& inner, DeferredTeacher& t) : inner_(inner), t_(t) {}
+  std::string name() const override { return inner_.name(); }
+  ObsSpec student_obs_spec() const override { return inner_.student_obs_spec(); }
+  ObsSpec teacher_obs_spec() const override { return inner_.teacher_obs_spec(); }
+  ActionSpec action_spec() const override { return inner_.action_spec(); }
+  int max_steps() const override { return inner_.max_steps(); }
+  Observation reset(uint64_t seed) override {
+    auto o = inner_.reset(seed);
+    t_.seen_.clear();  // run_episode resets the teacher after the env
+    pending_ = o.teacher;
+    return o;
+  }
+  StepResult step(const Vec& a) override {
+    t_.seen_.push_back(pending_);
+    auto r = inner_.step(a);
+    pending_ = r.obs.teacher;
+    if (r.terminated || r.truncated) t_.seen_.push_back(pending_);
+    return r;
+  }
+
+ private:
+  Env& inner_;
+  DeferredTeacher& t_;
+  Vec pending_;
+};
+}  // namespace
+
+TEST(Training, DeferredTeacherLabelsEqualPerStepLabels) {
+  YAML::Node env_cfg = YAML::Load("{name: tiger_door, obs: vector}");
+  YAML::Node t_cfg = YAML::Load("{name: oracle, success_rate: 0.5}");
+  auto env = envs::make_env(ConfigReader(env_cfg, "env"));
+  auto teacher = envs::make_teacher(*env, ConfigReader(t_cfg, "teacher"));
+  const auto path = write_tmp("tgrl_deferred.yaml", kTinyRun);
+  auto run = build_run_from_file(path, {}, "", nullptr);
+  auto actor = run.trainer->algorithm().make_actor(PolicyId::Main);
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    std::mt19937_64 r1(seed), r2(seed);
+    double ag1 = -1, ag2 = -1;
+    Episode a = run_episode(*env, teacher.get(), *actor, seed, false, r1, PolicyId::Main, &ag1);
+    DeferredTeacher deferred(*teacher, 0);
+    RecordingEnv rec(*env, deferred);
+    Episode b = run_episode(rec, &deferred, *actor, seed, false, r2, PolicyId::Main, &ag2);
+    EXPECT_EQ(a.actions, b.actions);
+    EXPECT_EQ(a.teacher, b.teacher);
+    EXPECT_EQ(a.teacher.size(), static_cast<size_t>(a.length() + 1) * 4);
+    EXPECT_EQ(ag1, ag2);
+  }
+  DeferredTeacher short_one(*teacher, 1);
+  RecordingEnv rec(*env, short_one);
+  std::mt19937_64 r3(7);
+  EXPECT_THROW(run_episode(rec, &short_one, *actor, 7, false, r3, PolicyId::Main), EpisodeAborted);
 }
 
 // ---------------------------------------------------------------- learning smoke tests

@@ -59,23 +59,34 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
   Observation o = env.reset(seed);
   if (teacher) teacher->reset(teacher_seed(seed));
   actor.reset();
+  // A deferred (remote) teacher is asked once, after the episode; the agreement statistic then
+  // needs the actor's per-step output kept until the labels are in.
+  const bool deferred = teacher && teacher->deferred();
+  std::vector<Vec> acted;  // deferred + agreement: per step the actor's distribution (discrete) or action
+  double agree = 0;
+  auto agreement_of = [&](const Vec& actor_out, const Vec& d) {
+    if (env.action_spec().discrete()) return argmax(actor_out) == argmax(d) ? 1.0 : 0.0;
+    double s = 0;  // Box: mean |a - teacher mean| over the dimensions (env units)
+    for (size_t i = 0; i < actor_out.size(); ++i) s += std::abs(actor_out[i] - d[i]);
+    return s / static_cast<double>(actor_out.size());
+  };
   auto label = [&](const Observation& ob) {
+    if (deferred) return Vec();
     Vec d = teacher ? teacher->act(ob.teacher).flat() : Vec(dist, 1.0f / static_cast<float>(dist));
     ep.teacher.insert(ep.teacher.end(), d.begin(), d.end());
     return d;
   };
-  double agree = 0;
   for (;;) {
     ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
     // Act before asking the teacher: a remote teacher (ROS) labels while the actor computes.
     Vec a = actor.act(o.student, deterministic, rng);
     Vec d = label(o);
-    if (agreement && env.action_spec().discrete()) {
-      agree += (argmax(actor.last_distribution()) == argmax(d));
-    } else if (agreement) {  // Box: mean |a - teacher mean| over the dimensions (env units)
-      double s = 0;
-      for (size_t i = 0; i < a.size(); ++i) s += std::abs(a[i] - d[i]);
-      agree += s / static_cast<double>(a.size());
+    if (agreement) {
+      Vec out = env.action_spec().discrete() ? actor.last_distribution() : a;
+      if (deferred)
+        acted.push_back(std::move(out));
+      else
+        agree += agreement_of(out, d);
     }
     StepResult r = env.step(a);
     ep.actions.insert(ep.actions.end(), a.begin(), a.end());
@@ -88,6 +99,21 @@ Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, boo
       ep.obs.insert(ep.obs.end(), o.student.begin(), o.student.end());
       label(o);
       break;
+    }
+  }
+  if (deferred) {
+    const size_t n = static_cast<size_t>(ep.length()) + 1;  // every observation, the final one included
+    const std::vector<ActionDist> labels = teacher->episode_labels(n);
+    if (labels.size() != n)
+      throw EpisodeAborted("teacher returned " + std::to_string(labels.size()) + " labels for " +
+                           std::to_string(n) + " observations");
+    for (size_t i = 0; i < n; ++i) {
+      Vec d = labels[i].flat();
+      if (static_cast<int64_t>(d.size()) != dist)
+        throw EpisodeAborted("teacher label " + std::to_string(i) + " has " + std::to_string(d.size()) +
+                             " values, expected " + std::to_string(dist));
+      if (agreement && i < acted.size()) agree += agreement_of(acted[i], d);
+      ep.teacher.insert(ep.teacher.end(), d.begin(), d.end());
     }
   }
   if (agreement) *agreement = agree / static_cast<double>(ep.length());

@@ -59,7 +59,8 @@ void SimLink::wait_for(Ready ready, double timeout, const std::string& what) {
 void SimLink::prune() {
   obs_.erase(obs_.begin(), obs_.lower_bound(current_));
   results_.erase(results_.begin(), results_.lower_bound(current_));
-  labels_.erase(labels_.begin(), labels_.lower_bound(current_));
+  // Labels: the whole current episode's, for a deferred episode_labels().
+  labels_.erase(labels_.begin(), labels_.lower_bound(opt_.defer_labels ? episode_start_ : current_));
 }
 
 void SimLink::on_obs(const tgrl::EnvObservation::ConstPtr& m) {
@@ -71,7 +72,7 @@ void SimLink::on_result(const tgrl::EnvStepResult::ConstPtr& m) {
   if (results_.size() < 1000) results_[m->step_id] = m;
 }
 void SimLink::on_label(const tgrl::ActionDistribution::ConstPtr& m) {
-  if (m->step_id < current_) return;  // stale: never used
+  if (m->step_id < (opt_.defer_labels ? episode_start_ : current_)) return;  // stale: never used
   if (labels_.size() < 1000) labels_[m->step_id] = m;
 }
 
@@ -93,6 +94,7 @@ tgrl::Observation SimLink::reset(uint64_t seed) {
     throw tgrl::EpisodeAborted(nh_.getNamespace() + ": bad reset observation: " + e.what());
   }
   current_ = srv.response.obs.step_id;
+  episode_start_ = current_;
   active_ = true;
   prune();
   return o;
@@ -136,6 +138,30 @@ tgrl::ActionDist SimLink::label() {
       labels_.erase(id);
     }
   }
+}
+
+std::vector<tgrl::ActionDist> SimLink::episode_labels(size_t n) {
+  const uint64_t first = episode_start_;
+  if (current_ + 1 < first + n)
+    throw tgrl::EpisodeAborted(ns_ + ": " + std::to_string(n) + " labels asked for an episode of " +
+                               std::to_string(current_ + 1 - first) + " observations");
+  std::vector<tgrl::ActionDist> out;
+  out.reserve(n);
+  for (uint64_t id = first; id < first + n; ++id) {
+    for (;;) {
+      wait_for([&] { return labels_.count(id) != 0; }, opt_.step_timeout, "teacher/action for step id " + id_str(id));
+      try {
+        out.push_back(from_msg(*labels_.at(id), action_));
+        break;
+      } catch (const tgrl::InvalidInput& e) {
+        ++rejected_;
+        ROS_WARN_THROTTLE_NAMED(1.0, kLog, "%s: label for step %lu dropped: %s", ns_.c_str(),
+                                static_cast<unsigned long>(id), e.what());
+        labels_.erase(id);
+      }
+    }
+  }
+  return out;
 }
 
 RosEnv::RosEnv(std::shared_ptr<SimLink> link, const tgrl::Env& spec_env)

@@ -7,6 +7,11 @@
 //   step(a):     publishes Command{current step id, a} and waits for the EnvStepResult of that id
 //                and the EnvObservation of id + 1.
 //   label():     waits for the teacher's ActionDistribution for exactly the current step id.
+//   episode_labels(n): the labels of the episode's n observations (step ids from the reset
+//                observation's on), waiting only for those not in yet. With defer_labels (the
+//                default) the Trainer asks once per episode, so the learner acts on each
+//                observation as soon as it arrives and the teacher node labels in parallel: the
+//                teacher is off the step's critical path.
 // Anything that does not arrive within ~step_timeout seconds throws tgrl::EpisodeAborted: the
 // Trainer drops the partial episode and collects another one, so no step is ever trained on with
 // a missing or stale label (labels are matched by step id; ids never repeat within a sim run).
@@ -16,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -33,6 +39,7 @@ struct LinkOptions {
   double reset_timeout = 10.0;    // s for the reset service call
   double connect_timeout = 30.0;  // s to wait for the sim and teacher nodes at start
   bool need_teacher = true;       // wait for a teacher/action publisher at start
+  bool defer_labels = true;       // RosTeacher collects the episode's labels at its end (see above)
 };
 
 /// Thrown when ROS shuts down while a link waits (not an EpisodeAborted: training stops).
@@ -50,6 +57,8 @@ class SimLink {
   tgrl::Observation reset(uint64_t seed);
   tgrl::StepResult step(const tgrl::Vec& action);
   tgrl::ActionDist label();
+  std::vector<tgrl::ActionDist> episode_labels(size_t n);
+  bool defer_labels() const { return opt_.defer_labels; }
   const std::string& ns() const { return ns_; }
   uint64_t current_step_id() const { return current_; }
   uint64_t steps() const { return steps_; }
@@ -76,6 +85,7 @@ class SimLink {
   std::map<uint64_t, tgrl::EnvStepResult::ConstPtr> results_;
   std::map<uint64_t, tgrl::ActionDistribution::ConstPtr> labels_;
   uint64_t current_ = 0;
+  uint64_t episode_start_ = 0;  // the reset observation's step id (labels are kept from here)
   bool active_ = false;
   uint64_t steps_ = 0, rejected_ = 0;
 };
@@ -110,6 +120,8 @@ class RosTeacher : public tgrl::Teacher {
     (void)teacher_obs;
     return link_->label();
   }
+  bool deferred() const override { return link_->defer_labels(); }
+  std::vector<tgrl::ActionDist> episode_labels(size_t n) override { return link_->episode_labels(n); }
 
  private:
   std::shared_ptr<SimLink> link_;
