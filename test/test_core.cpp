@@ -434,6 +434,17 @@ TEST(Training, DeterministicForASeed) {
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
 }
 
+// Pixel observations (the paper's noisy 3x42x42 Tiger Door image) train end to end: the actor
+// steps on one flat observation, the update on packed [N, C, H, W] batches.
+TEST(Training, PixelObservationsTrain) {
+  const auto path = write_tmp("tgrl_pixels.yaml", kTinyRun);
+  auto run = build_run_from_file(path, {"env.obs=pixels"}, "", nullptr);
+  run.trainer->log = nullptr;
+  for (int i = 0; i < 2; ++i) run.trainer->iterate();
+  EXPECT_EQ(run.trainer->episodes(), 8);
+  EXPECT_GT(run.trainer->updates(), 0);
+}
+
 // Parallel collectors: deterministic whatever the thread timing, every episode counted once.
 TEST(Training, ParallelCollectorsAreDeterministic) {
   const auto path = write_tmp("tgrl_par.yaml", kTinyRun);

@@ -17,6 +17,7 @@ SeqNetImpl::SeqNetImpl(const ObsSpec& obs, int64_t action_in, int64_t out, const
                        int64_t head_groups)
     : image_(obs.is_image()), recurrent_(cfg.recurrent), lstm_size_(cfg.lstm) {
   int64_t feat = obs.size();
+  if (image_) image_shape_.assign(obs.shape.begin(), obs.shape.end());
   if (image_) {
     namespace F = torch::nn;
     conv_ = register_module(
@@ -61,7 +62,10 @@ torch::Tensor SeqNetImpl::run_mlp(const torch::Tensor& x) {
 }
 
 torch::Tensor SeqNetImpl::encode_conv(const torch::Tensor& obs) {
-  return image_ ? conv_->forward(obs) : obs.reshape({obs.size(0), -1});
+  if (!image_) return obs.reshape({obs.size(0), -1});
+  // The actor steps with flat [B, C*H*W] observations; the batch path gives [N, C, H, W].
+  if (obs.dim() == 4) return conv_->forward(obs);
+  return conv_->forward(obs.reshape({obs.size(0), image_shape_[0], image_shape_[1], image_shape_[2]}));
 }
 
 torch::Tensor SeqNetImpl::head_input(const torch::Tensor& rnn_out, const torch::Tensor& feat) {

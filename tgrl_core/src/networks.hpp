@@ -61,6 +61,7 @@ class SeqNetImpl : public torch::nn::Module {
   torch::Tensor head(const torch::Tensor& rnn_out, const torch::Tensor& conv_or_obs);
   torch::Tensor run_mlp(const torch::Tensor& x);
   bool image_, recurrent_;
+  std::vector<int64_t> image_shape_;  // C, H, W of an image observation
   int64_t lstm_size_;
   torch::nn::Sequential conv_{nullptr};
   torch::nn::Linear obs_fc_{nullptr}, cur_fc_{nullptr}, act_fc_{nullptr};
