@@ -5,6 +5,11 @@ add_executable(test_envs test_tiger_door.cpp)
 target_link_libraries(test_envs tgrl_envs GTest::gtest_main)
 add_test(NAME test_envs COMMAND test_envs)
 
+# Lava Crossing and Memory (heading gridworlds), their oracles, egocentric views
+add_executable(test_gridworlds test_gridworlds.cpp)
+target_link_libraries(test_gridworlds tgrl_envs GTest::gtest_main)
+add_test(NAME test_gridworlds COMMAND test_gridworlds)
+
 # Shadow Hand model: URDF -> MJCF -> compiled mjModel (joints, actuators, touch, pen on the palm)
 add_executable(test_hand_model test_hand_model.cpp)
 target_link_libraries(test_hand_model tgrl_envs urdfdom::urdfdom_model GTest::gtest_main)

@@ -2,6 +2,9 @@
 add_library(tgrl_envs STATIC
   src/registry.cpp
   src/tiger_door.cpp
+  src/gridworld.cpp
+  src/lava_crossing.cpp
+  src/memory.cpp
   src/png.cpp
   src/hand_model.cpp
   src/hand_pen.cpp

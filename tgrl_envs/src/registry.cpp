@@ -6,6 +6,8 @@
 #include "tgrl_core/policy_teacher.hpp"
 
 #include "tgrl_envs/hand_pen.hpp"
+#include "tgrl_envs/lava_crossing.hpp"
+#include "tgrl_envs/memory.hpp"
 #include "tgrl_envs/tiger_door.hpp"
 
 namespace tgrl::envs {
@@ -31,6 +33,10 @@ const EnvRegistry& env_registry() {
       return std::make_unique<TigerDoor>(TigerDoorConfig::from(c));
     });
     r.add("hand_pen", [](ConfigReader& c) { return std::make_unique<HandPen>(HandPenConfig::from(c)); });
+    r.add("lava_crossing", [](ConfigReader& c) {
+      return std::make_unique<LavaCrossing>(LavaCrossingConfig::from(c));
+    });
+    r.add("memory", [](ConfigReader& c) { return std::make_unique<Memory>(MemoryConfig::from(c)); });
     return r;
   }();
   return reg;
@@ -41,6 +47,12 @@ const TeacherRegistry& teacher_registry() {
     TeacherRegistry r("teacher");
     r.add("tiger_door/oracle", [](const Env&, ConfigReader& c) {
       return std::make_unique<TigerDoorOracle>(TigerDoorOracleConfig::from(c));
+    });
+    r.add("lava_crossing/oracle", [](const Env&, ConfigReader& c) {
+      return std::make_unique<LavaCrossingOracle>(LavaCrossingOracleConfig::from(c));
+    });
+    r.add("memory/oracle", [](const Env&, ConfigReader& c) {
+      return std::make_unique<MemoryOracle>(MemoryOracleConfig::from(c));
     });
     // A SAC policy trained on the privileged observation (config/hand_pen/teacher.yaml).
     r.add("hand_pen/policy", [](const Env& env, ConfigReader& c) {

@@ -1,0 +1,114 @@
+// Shared pieces of the MiniGrid-style gridworlds (Lava Crossing, Memory): an agent with a
+// heading and the three actions turn left / turn right / forward, the egocentric view, tile
+// rendering with pixel noise, and the shortest-path search over (x, y, heading) used by the
+// oracle teachers. x to the right, y down (as in tiger_door.hpp).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tgrl_core/types.hpp"
+
+namespace tgrl::envs::grid {
+
+/// Actions, in MiniGrid's order.
+enum Action : int { kTurnLeft = 0, kTurnRight = 1, kForward = 2 };
+constexpr int kNumActions = 3;
+
+/// Headings, in MiniGrid's order: 0 east, 1 south, 2 west, 3 north. Turning right adds 1.
+constexpr int kDx[4] = {1, 0, -1, 0};
+constexpr int kDy[4] = {0, 1, 0, -1};
+
+struct Pose {
+  int x = 0, y = 0, dir = 0;
+  bool operator==(const Pose& o) const { return x == o.x && y == o.y && dir == o.dir; }
+  bool operator!=(const Pose& o) const { return !(*this == o); }
+};
+
+inline int turn_left(int dir) { return (dir + 3) % 4; }
+inline int turn_right(int dir) { return (dir + 1) % 4; }
+
+/// The world cell shown at column `col` (0..view-1, left to right) and row `row` (0..view-1, top
+/// to bottom) of the egocentric view of an agent at `p`: the agent sits at (view/2, view-1) and
+/// faces up, so row view-1-k is k cells ahead and column view/2+l is l cells to its right.
+void view_to_world(const Pose& p, int view, int col, int row, int& wx, int& wy);
+
+/// Decodes one discrete action (a single float holding an integer in 0..n-1) or throws
+/// InvalidInput naming `who`.
+int parse_discrete_action(const Vec& action, int n, const char* who);
+
+/// Index of the single 1 in v[begin, begin+n) (entries must be exactly 0 or 1); throws
+/// InvalidInput naming `who` and `what` unless exactly one entry is 1.
+int decode_one_hot(const Vec& v, size_t begin, int n, const char* who, const char* what);
+
+// ---------------------------------------------------------------------------------------------
+// Pictures
+
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+};
+constexpr Rgb kWallColour{0.5f, 0.5f, 0.5f};
+constexpr Rgb kFloorColour{0.0f, 0.0f, 0.0f};
+constexpr Rgb kAgentColour{1.0f, 0.0f, 0.0f};
+constexpr Rgb kLavaColour{1.0f, 0.5f, 0.0f};
+constexpr Rgb kGoalColour{0.0f, 1.0f, 0.0f};
+constexpr Rgb kKeyColour{1.0f, 1.0f, 0.0f};
+constexpr Rgb kBallColour{0.0f, 0.4f, 1.0f};
+
+constexpr int kTile = 6;  // pixels per cell side
+
+/// A picture of w x h cells, kTile pixels each, stored row-major as RGB floats in [0, 1].
+struct TileImage {
+  int cells_w = 0, cells_h = 0;
+  std::vector<Rgb> px;  // (cells_h * kTile) rows of (cells_w * kTile) pixels
+  TileImage(int w, int h) : cells_w(w), cells_h(h), px(static_cast<size_t>(w * kTile) * h * kTile) {}
+  int width() const { return cells_w * kTile; }
+  int height() const { return cells_h * kTile; }
+  /// Fills cell (cx, cy) with one colour.
+  void fill_cell(int cx, int cy, Rgb c);
+  /// Draws the agent as a triangle pointing in heading `dir` over cell (cx, cy).
+  void draw_agent(int cx, int cy, int dir);
+  /// CHW floats (plane r, then g, then b) plus N(0, noise) per value clipped to [0, 1].
+  Vec to_chw(double noise, std::mt19937_64& rng) const;
+  /// Row-major RGB8, 3 bytes per pixel.
+  std::vector<uint8_t> to_rgb8() const;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Shortest paths over (x, y, heading)
+
+/// What a cell is to the path search.
+enum class Cell : uint8_t {
+  kFree,     // can be stood on
+  kBlocked,  // never entered (walls, objects, and cells to avoid such as lava)
+  kTarget,   // entering it ends the search
+};
+
+/// Shortest paths on a w x h map (cells row-major, index y * w + x) to the nearest target cell,
+/// for the turn-left / turn-right / forward dynamics where a forward move into a blocked cell
+/// keeps the pose.
+class HeadingPaths {
+ public:
+  HeadingPaths() = default;
+  HeadingPaths(int w, int h, std::vector<Cell> cells);
+
+  /// Number of actions from `p` to a target; 0 on a target; -1 if no target is reachable.
+  int distance(const Pose& p) const;
+  /// The first action of a shortest path from `p` (ties: forward, then left, then right), or -1
+  /// when `p` is on a target or no target is reachable.
+  int best_action(const Pose& p) const;
+  /// The pose after `action` from `p` under the search's dynamics.
+  Pose next(const Pose& p, int action) const;
+  const std::vector<Cell>& cells() const { return cells_; }
+
+ private:
+  int index(int x, int y, int dir) const { return ((y * w_) + x) * 4 + dir; }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
+  int w_ = 0, h_ = 0;
+  std::vector<Cell> cells_;
+  std::vector<int> dist_;
+};
+
+}  // namespace tgrl::envs::grid
