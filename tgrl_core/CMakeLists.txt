@@ -16,6 +16,9 @@ add_library(tgrl_core STATIC
   src/guided_common.cpp
   src/guided_sac_discrete.cpp
   src/guided_sac_continuous.cpp
+  src/cosil.cpp
+  src/advisor.cpp
+  src/pbrs.cpp
   src/policy_teacher.cpp
   src/algorithms.cpp
   src/trainer.cpp

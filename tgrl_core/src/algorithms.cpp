@@ -1,6 +1,7 @@
 // The algorithm registry: the one list of learners. A new one is a file plus a line here.
 #include <dlfcn.h>
 
+#include "baseline_factories.hpp"
 #include "guided_sac_continuous.hpp"
 #include "guided_sac_discrete.hpp"
 #include "tgrl_core/algorithm.hpp"
@@ -63,6 +64,9 @@ const AlgorithmRegistry& algorithm_registry() {
     r.add("rl", make_rl);         // reward only (c = 0)
     r.add("tsl", make_tsl);       // teacher-student learning (imitation only)
     r.add("fixed", make_fixed);   // TGRL with a frozen coefficient (ablation)
+    r.add("cosil", make_cosil);   // coefficient tuned to a target divergence (Nguyen et al. 2022)
+    r.add("advisor", make_advisor);  // ADVISOR-off: imitation weighted by an auxiliary imitator (Weihs et al. 2021)
+    r.add("pbrs", make_pbrs);     // imitation, its value, then SAC on shaped reward (Walsman et al. 2023)
     return r;
   }();
   return reg;

@@ -82,15 +82,29 @@ void GuidedNetworks::build(const ObsSpec& obs, const Guidance& g, const NetConfi
     pi_aux = SeqNet(obs, action_in, pi_out, net);
     opt_aux = std::make_unique<torch::optim::Adam>(pi_aux->parameters(), torch::optim::AdamOptions(lr));
   }
+  // The baselines' networks come last, so every other kind draws the same initial weights.
+  if (g.has_imitation_policy()) {
+    pi_imit = SeqNet(obs, action_in, pi_out, net);
+    opt_imit = std::make_unique<torch::optim::Adam>(pi_imit->parameters(), torch::optim::AdamOptions(lr));
+  }
+  if (g.has_prior_critic()) {
+    q_f = SeqNet(obs, action_in, 2 * head_width, net, critic_extra, critic_groups);
+    q_f_tgt = SeqNet(obs, action_in, 2 * head_width, net, critic_extra, critic_groups);
+    hard_update(*q_f_tgt, *q_f);
+    opt_f = std::make_unique<torch::optim::Adam>(q_f->parameters(), torch::optim::AdamOptions(lr));
+  }
   opt_pi = std::make_unique<torch::optim::Adam>(pi->parameters(), torch::optim::AdamOptions(lr));
   if (!q_params.empty()) opt_q = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(lr));
 }
 
 ModuleList GuidedNetworks::modules() {
-  return {{"pi", &pi}, {"pi_aux", &pi_aux}, {"q_r", &q_r}, {"q_r_tgt", &q_r_tgt}, {"q_i", &q_i}, {"q_i_tgt", &q_i_tgt}};
+  return {{"pi", &pi},   {"pi_aux", &pi_aux},   {"q_r", &q_r}, {"q_r_tgt", &q_r_tgt},
+          {"q_i", &q_i}, {"q_i_tgt", &q_i_tgt}, {"pi_imit", &pi_imit}, {"q_f", &q_f}, {"q_f_tgt", &q_f_tgt}};
 }
 
-OptimizerList GuidedNetworks::optimizers() { return {{"opt_pi", &opt_pi}, {"opt_aux", &opt_aux}, {"opt_q", &opt_q}}; }
+OptimizerList GuidedNetworks::optimizers() {
+  return {{"opt_pi", &opt_pi}, {"opt_aux", &opt_aux}, {"opt_q", &opt_q}, {"opt_imit", &opt_imit}, {"opt_f", &opt_f}};
+}
 
 PackedInput packed_input(const SequenceBatch& b, const ObsSpec& obs, torch::Tensor prev_action) {
   std::vector<int64_t> shape{b.num_positions()};
@@ -114,8 +128,9 @@ std::string read_string(torch::serialize::InputArchive& ar, const std::string& k
 
 std::string save_guided_state(const ModuleList& modules, const OptimizerList& optimizers,
                               const GuidanceControl& control, int64_t updates, const std::string& name,
-                              const TensorList& extra) {
+                              const TensorList& extra, const StringList& strings) {
   torch::serialize::OutputArchive ar;
+  for (auto& [key, s] : strings) write_string(ar, key, s);
   for (auto& [key, t] : extra) ar.write(key, *t);
   for (auto& [key, m] : modules) {
     if (!*m) continue;
@@ -142,13 +157,15 @@ std::string save_guided_state(const ModuleList& modules, const OptimizerList& op
 
 void load_guided_state(const std::string& bytes, const ModuleList& modules, const OptimizerList& optimizers,
                        GuidanceControl& control, int64_t& updates, const std::string& name,
-                       const TensorList& extra) {
+                       const TensorList& extra, StringList* strings) {
   torch::serialize::InputArchive ar;
   std::istringstream is(bytes);
   ar.load_from(is);
   if (read_string(ar, "name") != name)
     throw std::runtime_error("checkpoint holds algorithm '" + read_string(ar, "name") + "', config says '" + name + "'");
   for (auto& [key, t] : extra) ar.read(key, *t);
+  if (strings)
+    for (auto& [key, s] : *strings) s = read_string(ar, key);
   for (auto& [key, m] : modules) {
     if (!*m) continue;
     torch::serialize::InputArchive sub;

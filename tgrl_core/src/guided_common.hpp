@@ -16,16 +16,23 @@ namespace tgrl {
 
 /// How the main actor balances reward and teacher.
 struct Guidance {
-  enum class Kind { RewardOnly, Tgrl, Fixed, TslRl, TslSupervised } kind = Kind::Tgrl;
+  // Cosil, Advisor, Pbrs: the baselines of baselines.md (cosil.cpp, advisor.cpp, pbrs.cpp).
+  enum class Kind { RewardOnly, Tgrl, Fixed, TslRl, TslSupervised, Cosil, Advisor, Pbrs } kind = Kind::Tgrl;
   double fixed_coef = 0.0;
   LagrangeConfig lagrange;
   enum class Estimator { Buffer, MonteCarlo } estimator = Estimator::Buffer;
   bool lambda_per_update = true;  // false: one dual step per iteration (Algorithm 1 literally)
   bool has_aux() const { return kind == Kind::Tgrl; }
   /// Q_I critic and imitation reward in the actor's objective.
-  bool has_imitation() const { return kind == Kind::Tgrl || kind == Kind::Fixed || kind == Kind::TslRl; }
+  bool has_imitation() const {
+    return kind == Kind::Tgrl || kind == Kind::Fixed || kind == Kind::TslRl || kind == Kind::Cosil;
+  }
   bool has_reward_critic() const { return kind != Kind::TslRl && kind != Kind::TslSupervised; }
-  bool needs_teacher() const { return has_imitation() || kind == Kind::TslSupervised; }
+  /// A separate imitation policy trained by cross-entropy to the teacher (ADVISOR's pi_aux, PBRS's pi_f).
+  bool has_imitation_policy() const { return kind == Kind::Advisor || kind == Kind::Pbrs; }
+  /// The imitation policy's task critic Q_f (PBRS).
+  bool has_prior_critic() const { return kind == Kind::Pbrs; }
+  bool needs_teacher() const { return has_imitation() || has_imitation_policy() || kind == Kind::TslSupervised; }
 };
 
 /// The keys every guided SAC reads from the `algo:` section; each learner sets its own defaults.
@@ -77,11 +84,12 @@ using TensorList = std::vector<std::pair<const char*, torch::Tensor*>>;
 /// The networks and optimizers of a guided learner; which exist depends on the guidance kind.
 struct GuidedNetworks {
   SeqNet pi{nullptr}, pi_aux{nullptr}, q_r{nullptr}, q_r_tgt{nullptr}, q_i{nullptr}, q_i_tgt{nullptr};
-  std::unique_ptr<torch::optim::Adam> opt_pi, opt_aux, opt_q;
+  SeqNet pi_imit{nullptr}, q_f{nullptr}, q_f_tgt{nullptr};  // baselines: imitation policy, its task critic
+  std::unique_ptr<torch::optim::Adam> opt_pi, opt_aux, opt_q, opt_imit, opt_f;
   std::vector<torch::Tensor> q_params;  // Q_R's then Q_I's (one Adam)
   /// Creates, in this order (so a seed gives the same weights): pi (out `pi_out`); Q_R and its
   /// target ((6 with pi_R, else 2) x head_width outputs); Q_I and its target (2 x head_width);
-  /// pi_R; and the Adams. Every net takes `action_in` previous-action inputs; critics take
+  /// pi_R; the imitation policy (pi_out); Q_f and its target (2 x head_width); and the Adams. Every net takes `action_in` previous-action inputs; critics take
   /// `critic_extra` extra head inputs (the action, for continuous critics); `critic_groups` > 1
   /// gives the critics that many independent MLP heads (SeqNet head_groups; head_width 1 only).
   void build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
@@ -96,13 +104,15 @@ PackedInput packed_input(const SequenceBatch& b, const ObsSpec& obs, torch::Tens
 /// Every present network and optimizer by key, the dual state, the update counter, the
 /// algorithm's name and any `extra` tensors (e.g. a generator state), as bytes (null entries are
 /// skipped).
+using StringList = std::vector<std::pair<std::string, std::string>>;
 std::string save_guided_state(const ModuleList& modules, const OptimizerList& optimizers,
                               const GuidanceControl& control, int64_t updates, const std::string& name,
-                              const TensorList& extra = {});
-/// The inverse; refuses a checkpoint of another algorithm.
+                              const TensorList& extra = {}, const StringList& strings = {});
+/// The inverse; refuses a checkpoint of another algorithm. `strings` names the keys to read back
+/// (their values are overwritten).
 void load_guided_state(const std::string& bytes, const ModuleList& modules, const OptimizerList& optimizers,
                        GuidanceControl& control, int64_t& updates, const std::string& name,
-                       const TensorList& extra = {});
+                       const TensorList& extra = {}, StringList* strings = nullptr);
 
 void write_string(torch::serialize::OutputArchive& ar, const std::string& key, const std::string& s);
 std::string read_string(torch::serialize::InputArchive& ar, const std::string& key);

@@ -66,12 +66,16 @@ GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& c
   nets_.build(ctx.obs, g_, cfg.net, cfg.lr, K_, K_, K_, 0);
 }
 
+std::unique_ptr<Actor> GuidedSacDiscrete::seq_actor(SeqNet net) const {
+  return std::make_unique<SeqActor>(std::move(net), K_, cfg_.epsilon);
+}
+
 std::unique_ptr<Actor> GuidedSacDiscrete::make_actor(PolicyId which) {
   if (which == PolicyId::Aux) {
     if (!has_aux_) throw std::logic_error(name_ + " has no auxiliary policy");
-    return std::make_unique<SeqActor>(nets_.pi_aux, K_, cfg_.epsilon);
+    return seq_actor(nets_.pi_aux);
   }
-  return std::make_unique<SeqActor>(nets_.pi, K_, cfg_.epsilon);
+  return seq_actor(nets_.pi);
 }
 
 PackedInput GuidedSacDiscrete::to_input(const SequenceBatch& b) const {
@@ -94,6 +98,12 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
 
   // Teacher log-probabilities, clipped (the paper's bounded cross-entropy).
   auto log_t = torch::log(to_tensor(b.teacher, {N, K_}).clamp_min(1e-30)).clamp(-cfg_.ce_clip, cfg_.ce_clip);
+  const BatchView view{b, in, cur, nxt, done, log_t};
+  if (replace_update(view, st)) {
+    ++updates_;
+    return st;
+  }
+  rew = task_reward(view, rew);
 
   auto logits = nets_.pi->forward(in);
   auto logp = torch::log_softmax(logits, 1);
@@ -181,11 +191,12 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     auto qi = twin_min(q_i.detach().index_select(0, cur), 0, K_);
     q_mix = q_mix + c * (log_t.index_select(0, cur) + qi);
   }
-  auto loss_pi = (p_c * (beta * logp_c - q_mix)).sum(1).mean();
+  auto loss_pi = actor_loss(view, (p_c * (beta * logp_c - q_mix)).sum(1), logp_c, st);
   nets_.opt_pi->zero_grad();
   loss_pi.backward();
   if (cfg_.grad_clip > 0) torch::nn::utils::clip_grad_norm_(nets_.pi->parameters(), cfg_.grad_clip);
   nets_.opt_pi->step();
+  after_actor(view, p_c.detach(), st);
 
   double loss_aux = 0, diff = 0, ndiff = 0;
   if (has_aux_) {
@@ -230,11 +241,13 @@ void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collect
 
 std::string GuidedSacDiscrete::save_state() const {
   auto& nets = const_cast<GuidedNetworks&>(nets_);  // the lists hand out pointers; nothing is modified
-  return save_guided_state(nets.modules(), nets.optimizers(), control_, updates_, name_);
+  return save_guided_state(nets.modules(), nets.optimizers(), control_, updates_, name_, {}, extra_state());
 }
 
 void GuidedSacDiscrete::load_state(const std::string& bytes) {
-  load_guided_state(bytes, nets_.modules(), nets_.optimizers(), control_, updates_, name_);
+  StringList extra = extra_state();  // the keys to read back
+  load_guided_state(bytes, nets_.modules(), nets_.optimizers(), control_, updates_, name_, {}, &extra);
+  restore_extra_state(extra);
 }
 
 void GuidedSacDiscrete::save_policy(const std::string& path) const {

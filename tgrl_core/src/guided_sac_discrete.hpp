@@ -10,6 +10,8 @@
 //   Q_I target  y_I =     gamma (1 - d) sum_a' pi(a'|h') [clip(log pi_bar(a'|o'^T)) + min Q_I^tgt(h',a')]
 //   pi loss   = E_h sum_a pi(a|h) [beta log pi(a|h) - w_R Q_R(h,a) - c (clip(log pi_bar(a|o^T)) + Q_I(h,a))]
 //   pi_R loss = E_h sum_a pi_R(a|h) [beta log pi_R(a|h) - Q_R(h,a)]      (Q_R w.r.t. pi, as the paper)
+// The baselines COSIL, ADVISOR and PBRS (cosil.cpp, advisor.cpp, pbrs.cpp) are subclasses that
+// fill in the protected hooks below; the defaults are the plain learner above.
 #pragma once
 #include <memory>
 #include <optional>
@@ -44,8 +46,34 @@ class GuidedSacDiscrete : public Algorithm {
   void save_policy(const std::string& path) const override;
   double gamma() const override { return cfg_.gamma; }
 
- private:
+ protected:
+  /// One batch as update() sees it: packed inputs, transition indices, and the clipped teacher
+  /// log-probabilities at every position (N x K).
+  struct BatchView {
+    const SequenceBatch& b;
+    const PackedInput& in;
+    const torch::Tensor &cur, &nxt, &done, &log_t;
+  };
+  /// Does the whole update instead of the SAC step when it returns true (PBRS's first phase).
+  virtual bool replace_update(const BatchView& v, Stats& st) { return false; }
+  /// The reward in Q_R's target (M values; PBRS: shaped). Default: the stored task reward.
+  virtual torch::Tensor task_reward(const BatchView& v, torch::Tensor reward) { return reward; }
+  /// The main actor's loss from its per-transition SAC loss `sac` (M) and its log-probabilities
+  /// at the current positions `logp_c` (M x K, with gradient). ADVISOR mixes in the cross-entropy.
+  virtual torch::Tensor actor_loss(const BatchView& v, const torch::Tensor& sac, const torch::Tensor& logp_c,
+                                   Stats& st) {
+    return sac.mean();
+  }
+  /// After the actor step, with pi's probabilities at the current positions (M x K, detached,
+  /// from before the step). COSIL moves its coefficient here.
+  virtual void after_actor(const BatchView& v, const torch::Tensor& p_c, Stats& st) {}
+  /// Extra checkpoint strings (key, value); on load the same keys are read back and handed over.
+  virtual StringList extra_state() const { return {}; }
+  virtual void restore_extra_state(const StringList& s) {}
+  /// An acting handle on `net` (sampling with this learner's epsilon).
+  std::unique_ptr<Actor> seq_actor(SeqNet net) const;
   PackedInput to_input(const SequenceBatch& b) const;
+
   std::string name_;
   AlgorithmContext ctx_;
   DiscreteSacConfig cfg_;
