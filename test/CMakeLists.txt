@@ -24,6 +24,11 @@ target_link_libraries(test_core tgrl_run GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_core COMMAND test_core)
 
+# Baselines (COSIL, ADVISOR-off, PBRS): hand-computed rules, tiny batches, exact resume
+add_executable(test_baselines test_baselines.cpp)
+target_link_libraries(test_baselines tgrl_run GTest::gtest_main)
+add_test(NAME test_baselines COMMAND test_baselines)
+
 # Continuous (Box) learners and the policy-as-teacher loader (tgrl_core only)
 add_executable(test_continuous test_continuous.cpp)
 target_link_libraries(test_continuous tgrl_core GTest::gtest_main)

@@ -361,7 +361,7 @@ TEST(Config, ShippedConfigsAreValid) {
       }
     }
   }
-  EXPECT_GE(n, 6);  // tiger_door: tgrl, tsl; hand_pen: teacher, tgrl, tsl, rl
+  EXPECT_GE(n, 11);  // tiger_door: tgrl, tsl, rl, fixed, cosil, advisor, pbrs; hand_pen: teacher, tgrl, tsl, rl
 }
 
 // ---------------------------------------------------------------- checkpoints
@@ -489,4 +489,6 @@ TEST_P(Smoke, LearnsTeacherOnToyBufferInSeconds) {
 INSTANTIATE_TEST_SUITE_P(Algorithms, Smoke,
                          ::testing::Values("{name: tsl, net: {lstm: 32}}", "{name: tsl, loss: supervised, net: {lstm: 32}}",
                                            "{name: fixed, coef: 1.0, net: {lstm: 32}}",
-                                           "{name: tgrl, alpha: 3, lambda_init: 0, net: {lstm: 32}}"));
+                                           "{name: tgrl, alpha: 3, lambda_init: 0, net: {lstm: 32}}",
+                                           "{name: cosil, coef_init: 1.0, net: {lstm: 32}}", "{name: advisor, net: {lstm: 32}}",
+                                           "{name: pbrs, net: {lstm: 32}}"));
