@@ -233,6 +233,8 @@ train: {env_steps: 100000, episodes_per_iter: 4, updates_per_iter: 3, batch: 4, 
   auto a = build_run_from_file(path, {}, dir_a, nullptr);
   a.trainer->log = nullptr;
   for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  const Stats at_checkpoint = a.trainer->last_stats();
+  const int64_t steps_at_checkpoint = a.trainer->env_steps();
   fs::create_directories(dir_b);
   fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");
   for (int i = 0; i < 2; ++i) a.trainer->iterate();
@@ -247,6 +249,11 @@ train: {env_steps: 100000, episodes_per_iter: 4, updates_per_iter: 3, batch: 4, 
   EXPECT_EQ(a.trainer->algorithm().coef(), b.trainer->algorithm().coef());
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));
   EXPECT_EQ(a.trainer->last_stats(), b.trainer->last_stats());
+  if (GetParam().find("imitation_steps: 650,") != std::string::npos) {  // the switch lies after the checkpoint
+    EXPECT_LT(steps_at_checkpoint, 650);
+    EXPECT_EQ(stat(at_checkpoint, "phase"), 1.0);
+    EXPECT_EQ(stat(a.trainer->last_stats(), "phase"), 2.0) << a.trainer->env_steps();
+  }
 }
 INSTANTIATE_TEST_SUITE_P(Baselines, EndToEnd,
                          ::testing::Values("{name: cosil, net: {lstm: 16, mlp: [16]}}",
@@ -254,5 +261,5 @@ INSTANTIATE_TEST_SUITE_P(Baselines, EndToEnd,
                                            // shaping from iteration 2 (the phase comes back from the checkpoint),
                                            // later (the step count comes back), never (imitation throughout)
                                            "{name: pbrs, imitation_steps: 1, net: {lstm: 16, mlp: [16]}}",
-                                           "{name: pbrs, imitation_steps: 500, net: {lstm: 16, mlp: [16]}}",
+                                           "{name: pbrs, imitation_steps: 650, net: {lstm: 16, mlp: [16]}}",
                                            "{name: pbrs, imitation_steps: 100000, net: {lstm: 16, mlp: [16]}}"));

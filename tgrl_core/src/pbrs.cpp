@@ -121,7 +121,7 @@ std::unique_ptr<Algorithm> make_pbrs(const AlgorithmContext& ctx, ConfigReader& 
   if (!ctx.action.discrete()) r.fail("name", "'pbrs' is implemented for discrete actions only");
   Guidance g;
   g.kind = Guidance::Kind::Pbrs;
-  const int64_t steps = r.get_int("imitation_steps", 5000, 0, int64_t(1) << 40);
+  const int64_t steps = r.get_int("imitation_steps", 5000, 1, int64_t(1) << 40);
   return std::make_unique<PbrsDiscrete>(ctx, DiscreteSacConfig::from(r), g, steps);
 }
 
