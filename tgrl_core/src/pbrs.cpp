@@ -54,6 +54,12 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     if (which != PolicyId::Main) return GuidedSacDiscrete::make_actor(which);  // refuses Aux
     return std::make_unique<PhaseActor>(seq_actor(nets_.pi_imit), seq_actor(nets_.pi), &shaping_);
   }
+  /// The acting policy: pi_f while imitating, pi once shaping.
+  void save_policy(const std::string& path) const override {
+    torch::serialize::OutputArchive ar;
+    (shaping_ ? nets_.pi : nets_.pi_imit)->save(ar);
+    ar.save_to(path);
+  }
   void end_iteration(const std::vector<const Episode*>& collected) override {
     for (const Episode* e : collected) steps_ += e->length();
     if (!shaping_ && steps_ >= imitation_steps_) shaping_ = true;
