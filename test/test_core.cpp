@@ -403,23 +403,30 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   fs::remove_all(dir_a);
   fs::remove_all(dir_b);
   // Uninterrupted: 4 iterations (checkpoint written after iteration 2).
-  auto a = build_run_from_file(path, {}, dir_a, nullptr);
+  // A budget that the 4 iterations cannot use up (else iterations 3-4 would do nothing and the
+  // comparison below would pass trivially).
+  const std::vector<std::string> budget{"train.env_steps=100000"};
+  auto a = build_run_from_file(path, budget, dir_a, nullptr);
   a.trainer->log = nullptr;
   for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  const int64_t steps_at_2 = a.trainer->env_steps();
   fs::create_directories(dir_b);
   fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");
   for (int i = 0; i < 2; ++i) a.trainer->iterate();
   // Interrupted: a fresh process state resumes from the iteration-2 checkpoint.
-  auto b = build_run_from_file(path, {}, dir_b, nullptr);
+  auto b = build_run_from_file(path, budget, dir_b, nullptr);
   b.trainer->log = nullptr;
   b.trainer->load_checkpoint(b.trainer->checkpoint_path());
   EXPECT_EQ(b.trainer->iterations(), 2);
   for (int i = 0; i < 2; ++i) b.trainer->iterate();
+  EXPECT_EQ(a.trainer->iterations(), 4);
+  EXPECT_GT(a.trainer->env_steps(), steps_at_2);  // iterations 3-4 collected and updated
   EXPECT_EQ(a.trainer->env_steps(), b.trainer->env_steps());
+  EXPECT_EQ(a.trainer->updates(), b.trainer->updates());
   EXPECT_EQ(a.trainer->algorithm().lambda(), b.trainer->algorithm().lambda());
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));  // bitwise equal networks
   // and a run that is not resumed differs (the probe is sensitive)
-  auto c = build_run_from_file(path, {"seed=4"}, "", nullptr);
+  auto c = build_run_from_file(path, {"seed=4", "train.env_steps=100000"}, "", nullptr);
   c.trainer->log = nullptr;
   for (int i = 0; i < 4; ++i) c.trainer->iterate();
   EXPECT_NE(probe(*a.trainer), probe(*c.trainer));
