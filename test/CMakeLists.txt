@@ -41,3 +41,8 @@ add_test(NAME test_continuous COMMAND test_continuous)
 
 # tgrl_core/ and tgrl_envs/ must stay ROS-free (no ROS, message, tf or bag headers).
 add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_ros_includes.sh ${PROJECT_SOURCE_DIR})
+
+# scripts/reproduce end to end: the `ci` suite (every method x every gridworld, tiny budgets),
+# its tables and plots; fails unless every run finished.
+add_test(NAME reproduce_ci COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reproduce ci
+  --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_ci --clean --jobs 2 --bin $<TARGET_FILE:tgrl_train> --require-all)

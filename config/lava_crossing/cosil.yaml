@@ -1,0 +1,42 @@
+# COSIL (Nguyen et al. 2022) on Lava Crossing, same budget and machinery as tgrl.yaml.
+seed: 0
+threads: 1
+env:
+  name: lava_crossing
+  obs: vector        # pixels: the paper's noisy 30x30x3 image of the 5x5 view (slower on CPU); vector: same content, 5x5x4 one-hot
+  noise: 0.05
+  max_steps: 225     # the paper's max episode length
+  rivers: 10
+teacher:
+  name: oracle
+  success_rate: 1.0  # 0.8 / 0.4: the paper's sub-optimal teachers (Table 1); the committed teacher walks into the nearest lava
+algo:
+  name: cosil
+  target_divergence: 1.0  # D_bar: c is tuned to hold the clipped H^X here (the paper sweeps 8 values per task)
+  coef_init: 0.01
+  coef_lr: 3.0e-3    # Adam on log c; c clamped to [0.01, 3]
+  gamma: 0.9
+  tau: 0.005
+  lr: 3.0e-4
+  entropy: 1.0       # fixed entropy weight (as config/tiger_door)
+  epsilon: 0.1
+  ce_clip: 18.0
+  net:
+    recurrent: true
+    lstm: 128
+    obs_embed: 16
+    action_embed: 16
+    mlp: [128, 128]
+train:
+  env_steps: 200000    # ~1.5 h here; not measured to convergence: TGRL seed 0 was still 0% at 21.6k steps (600 s, shared 2-core box; teacher agreement 0.58 and rising)
+  episodes_per_iter: 5
+  updates_per_iter: 200  # paper: 500 (CPU budget, as config/tiger_door)
+  window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
+  window_sampling: episodes  # each episode equally likely, a window inside it
+  batch: 32
+  start_episodes: 5
+  eval_every: 2
+  eval_episodes: 20
+  final_eval_episodes: 100
+  checkpoint_every: 10
+  stop_at_target: true   # end at the first 20-episode evaluation >= 95%, then the 100-episode final eval

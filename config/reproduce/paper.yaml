@@ -1,0 +1,19 @@
+description: >
+  The paper's protocol (Appendix "Fair Hyperparameter Tuning"): 500 updates per 5 episodes, 5
+  seeds, the 8-value COSIL D_bar sweep (COSIL_best / COSIL_avg), Table 1 and lambda_init on Lava
+  Crossing. Budgets: Tiger Door 25k env steps as the paper plots it; Lava Crossing and Memory
+  are our estimates (the paper gives no step counts for them). Weeks of CPU on 2 cores.
+seeds: [0, 1, 2, 3, 4]
+envs: [tiger_door, lava_crossing, memory]
+budget: {tiger_door: 25000, lava_crossing: 500000, memory: 100000}
+overrides: [train.updates_per_iter=500]
+methods:
+  tgrl:
+  tsl:
+  rl:
+  fixed:
+  advisor:
+  pbrs:
+  cosil: {sweep: {key: algo.target_divergence, values: [0.1, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0]}}
+table1: {envs: [tiger_door, lava_crossing], teachers: [1.0, 0.8, 0.4]}
+lambda_init: {env: lava_crossing, values: [1, 9, 99]}

@@ -1,0 +1,20 @@
+description: >
+  Table 1 and the main figure at this project's CPU budget: the shipped configs (20k env steps on
+  Tiger Door, 200k on Lava Crossing, 60k on Memory; 200 updates per 5 episodes), 3 seeds, a
+  4-value COSIL D_bar sweep, lambda_init {1, 9, 99} on Lava Crossing. On the 2-core CI machine
+  this is days of CPU (a Tiger Door run takes 2-16 min, a Lava Crossing run ~1.5 h); use
+  --filter to run a part, and run it again to continue (finished runs are kept).
+seeds: [0, 1, 2]
+envs: [tiger_door, lava_crossing, memory]
+budget: {tiger_door: 20000, lava_crossing: 200000, memory: 60000}
+overrides: []
+methods:
+  tgrl:
+  tsl:
+  rl:
+  fixed:
+  advisor:
+  pbrs:
+  cosil: {sweep: {key: algo.target_divergence, values: [0.3, 1.0, 3.0, 10.0]}}
+table1: {envs: [tiger_door, lava_crossing], teachers: [1.0, 0.8, 0.4]}
+lambda_init: {env: lava_crossing, values: [1, 9, 99]}
