@@ -27,6 +27,13 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   if (!(rate > 0.0 && rate <= 10000.0))
     throw tgrl::ConfigError("rosparam " + pnh_.resolveName("rate") + ": " + std::to_string(rate) + " outside (0, 10000]");
   pnh_.param<std::string>("frame_id", frame_id_, "world");
+  // In lockstep with a teacher in the run config, the first reset waits (up to ~wait_for_teacher
+  // s, default 10) until the teacher node has subscribed to privileged/observation, so it cannot
+  // miss the first episode's observations (the learner only sees the teacher's publisher).
+  const YAML::Node t = cfg.root["teacher"];
+  const bool has_teacher = !(t && t["name"] && t["name"].IsScalar() && t["name"].as<std::string>() == "none");
+  pnh_.param("wait_for_teacher", wait_teacher_s_, 10.0);
+  if (mode_ != Mode::Lockstep || !has_teacher) wait_teacher_s_ = 0;
   int seed = 0;
   pnh_.param("seed", seed, 0);
   auto_seed_ = static_cast<uint64_t>(seed < 0 ? 0 : seed);
@@ -72,6 +79,15 @@ tgrl::EnvObservation SimNode::start_episode(uint64_t seed) {
 }
 
 bool SimNode::on_reset(tgrl::Reset::Request& req, tgrl::Reset::Response& res) {
+  if (wait_teacher_s_ > 0) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wait_teacher_s_);
+    while (priv_pub_.getNumSubscribers() == 0 && ros::ok() && ros::WallTime::now() < end)
+      ros::WallDuration(0.01).sleep();
+    if (priv_pub_.getNumSubscribers() == 0)
+      ROS_WARN_NAMED(kLog, "no teacher subscribed to %s after %.1f s; starting anyway",
+                     priv_pub_.getTopic().c_str(), wait_teacher_s_);
+    wait_teacher_s_ = 0;  // once
+  }
   try {
     res.obs = start_episode(req.seed);
     res.ok = true;
@@ -91,9 +107,13 @@ void SimNode::do_step(const tgrl::Vec& action) {
   cur_ = StepIndex{acted.episode_seed, acted.episode, acted.step + 1, next_step_id_++, done};
   if (done) active_ = false;
   const auto h = make_header(frame_id_);
-  // The observation first: a learner waiting for both sees the result complete the step.
-  publish_observation(r.obs, h);
+  // What the learner waits for first (observation, then the result that completes the step),
+  // then the teacher's privileged observation and the visualisation topics, off its critical path.
+  last_obs_ = r.obs;
+  obs_pub_.publish(to_msg(r.obs.student, student_spec_, cur_, h));
   result_pub_.publish(to_msg(r, acted, h));
+  priv_pub_.publish(to_msg(r.obs.teacher, teacher_spec_, cur_, h));
+  publish_extras(*env_, h.stamp);
 }
 
 void SimNode::on_command(const tgrl::Command::ConstPtr& msg) {

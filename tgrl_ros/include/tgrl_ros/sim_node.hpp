@@ -67,6 +67,7 @@ class SimNode {
   ros::Timer timer_;
   std::unique_ptr<HandPublisher> hand_;  // env hand_pen only
 
+  double wait_teacher_s_ = 0;  // lockstep + a teacher in the config: first reset waits for its subscription
   bool active_ = false;          // an episode is running (reset done, not ended)
   bool started_ = false;         // at least one episode was started
   StepIndex cur_;                // index of the current (last published) observation
