@@ -352,6 +352,7 @@ TEST(Config, ShippedConfigsAreValid) {
   int n = 0;
   for (const auto& env_dir : fs::directory_iterator(std::string(TGRL_SOURCE_DIR) + "/config")) {
     if (!env_dir.is_directory()) continue;
+    if (env_dir.path().filename() == "reproduce") continue;  // suite files (scripts/reproduce), not runs
     for (const auto& f : fs::directory_iterator(env_dir.path())) {
       if (f.path().extension() != ".yaml") continue;
       ++n;
@@ -362,7 +363,7 @@ TEST(Config, ShippedConfigsAreValid) {
       }
     }
   }
-  EXPECT_GE(n, 11);  // tiger_door: tgrl, tsl, rl, fixed, cosil, advisor, pbrs; hand_pen: teacher, tgrl, tsl, rl
+  EXPECT_GE(n, 25);  // tiger_door, lava_crossing, memory: 7 methods each; hand_pen: teacher, tgrl, tsl, rl
 }
 
 // ---------------------------------------------------------------- checkpoints
