@@ -146,16 +146,8 @@ int HeadingPaths::distance(const Pose& p) const {
 }
 
 Pose HeadingPaths::next(const Pose& p, int action) const {
-  switch (action) {
-    case kTurnLeft: return {p.x, p.y, turn_left(p.dir)};
-    case kTurnRight: return {p.x, p.y, turn_right(p.dir)};
-    case kForward: {
-      const int nx = p.x + kDx[p.dir], ny = p.y + kDy[p.dir];
-      if (!inside(nx, ny) || cells_[ny * w_ + nx] == Cell::kBlocked) return p;
-      return {nx, ny, p.dir};
-    }
-    default: throw std::out_of_range("HeadingPaths: action index");
-  }
+  if (action < 0 || action >= kNumActions) throw std::out_of_range("HeadingPaths: action index");
+  return step_pose(p, action, [&](int x, int y) { return !inside(x, y) || cells_[y * w_ + x] == Cell::kBlocked; });
 }
 
 int HeadingPaths::best_action(const Pose& p) const {

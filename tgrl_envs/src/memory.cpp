@@ -113,14 +113,7 @@ StepResult Memory::step(const Vec& action) {
   if (done_) throw std::logic_error("memory: step() called after the episode ended; call reset()");
   const int a = grid::parse_discrete_action(action, kNumActions, kWho);
 
-  if (a == grid::kTurnLeft) {
-    pose_.dir = grid::turn_left(pose_.dir);
-  } else if (a == grid::kTurnRight) {
-    pose_.dir = grid::turn_right(pose_.dir);
-  } else {
-    const int nx = pose_.x + grid::kDx[pose_.dir], ny = pose_.y + grid::kDy[pose_.dir];
-    if (cell_type(nx, ny) == kFloor) pose_.x = nx, pose_.y = ny;  // walls and objects block
-  }
+  pose_ = grid::step_pose(pose_, a, [this](int x, int y) { return cell_type(x, y) != kFloor; });  // walls and objects block
   ++steps_;
   saw_cue_ = saw_cue_ || cue_in_view();
 
@@ -159,44 +152,21 @@ Vec Memory::teacher_obs() const {
 }
 
 grid::TileImage Memory::view_image() const {
-  grid::TileImage img(kView, kView);
-  for (int row = 0; row < kView; ++row)
-    for (int col = 0; col < kView; ++col) {
-      int wx = 0, wy = 0;
-      grid::view_to_world(pose_, kView, col, row, wx, wy);
-      img.fill_cell(col, row, kColours[cell_type(wx, wy)]);
-    }
-  img.draw_agent(kView / 2, kView - 1, 3);
-  return img;
+  return grid::view_picture(pose_, kView, [this](int x, int y) { return kColours[cell_type(x, y)]; });
 }
 
 Vec Memory::student_obs() {
   if (cfg_.obs == MemoryConfig::Obs::Pixels) return view_image().to_chw(cfg_.noise, rng_);
-  Vec v(kStudentVectorSize, 0.0f);
-  for (int row = 0; row < kView; ++row)
-    for (int col = 0; col < kView; ++col) {
-      int wx = 0, wy = 0;
-      grid::view_to_world(pose_, kView, col, row, wx, wy);
-      v[(row * kView + col) * kCellTypes + cell_type(wx, wy)] = 1.0f;
-    }
-  return v;
+  return grid::view_one_hot(pose_, kView, kCellTypes, [this](int x, int y) { return cell_type(x, y); });
 }
 
 void Memory::render_rgb(std::vector<uint8_t>& rgb, int& width, int& height) const {
-  grid::TileImage img(kSize, kSize);
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) img.fill_cell(x, y, kColours[cell_type(x, y)]);
-  img.draw_agent(pose_.x, pose_.y, pose_.dir);
-  rgb = img.to_rgb8();
-  width = img.width();
-  height = img.height();
+  grid::map_picture(kSize, kSize, pose_, [this](int x, int y) { return kColours[cell_type(x, y)]; })
+      .to_rgb8(rgb, width, height);
 }
 
 void Memory::render_view_rgb(std::vector<uint8_t>& rgb, int& width, int& height) const {
-  const grid::TileImage img = view_image();
-  rgb = img.to_rgb8();
-  width = img.width();
-  height = img.height();
+  view_image().to_rgb8(rgb, width, height);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -35,6 +35,30 @@ inline int turn_right(int dir) { return (dir + 1) % 4; }
 /// faces up, so row view-1-k is k cells ahead and column view/2+l is l cells to its right.
 void view_to_world(const Pose& p, int view, int col, int row, int& wx, int& wy);
 
+/// The pose after `action` (turn left / turn right / forward) from `p`; a forward move into a cell
+/// for which `blocked(x, y)` is true keeps the pose.
+template <class Blocked>
+Pose step_pose(const Pose& p, int action, Blocked blocked) {
+  if (action == kTurnLeft) return {p.x, p.y, turn_left(p.dir)};
+  if (action == kTurnRight) return {p.x, p.y, turn_right(p.dir)};
+  const int nx = p.x + kDx[p.dir], ny = p.y + kDy[p.dir];
+  return blocked(nx, ny) ? p : Pose{nx, ny, p.dir};
+}
+
+/// The egocentric view of `p` as one-hot cell types: entry (row * view + col) * types +
+/// type_at(wx, wy) is 1 for the world cell (wx, wy) shown at (col, row).
+template <class TypeAt>
+Vec view_one_hot(const Pose& p, int view, int types, TypeAt type_at) {
+  Vec v(static_cast<size_t>(view) * view * types, 0.0f);
+  for (int row = 0; row < view; ++row)
+    for (int col = 0; col < view; ++col) {
+      int wx = 0, wy = 0;
+      view_to_world(p, view, col, row, wx, wy);
+      v[(row * view + col) * types + type_at(wx, wy)] = 1.0f;
+    }
+  return v;
+}
+
 /// Decodes one discrete action (a single float holding an integer in 0..n-1) or throws
 /// InvalidInput naming `who`.
 int parse_discrete_action(const Vec& action, int n, const char* who);
@@ -74,7 +98,38 @@ struct TileImage {
   Vec to_chw(double noise, std::mt19937_64& rng) const;
   /// Row-major RGB8, 3 bytes per pixel.
   std::vector<uint8_t> to_rgb8() const;
+  /// The same into `rgb`, with the picture's size in pixels.
+  void to_rgb8(std::vector<uint8_t>& rgb, int& width, int& height) const {
+    rgb = to_rgb8();
+    width = this->width();
+    height = this->height();
+  }
 };
+
+/// The egocentric view of `p` as a picture: cell (col, row) in colour_at(wx, wy) of the world
+/// cell it shows, the agent at the bottom centre facing up.
+template <class ColourAt>
+TileImage view_picture(const Pose& p, int view, ColourAt colour_at) {
+  TileImage img(view, view);
+  for (int row = 0; row < view; ++row)
+    for (int col = 0; col < view; ++col) {
+      int wx = 0, wy = 0;
+      view_to_world(p, view, col, row, wx, wy);
+      img.fill_cell(col, row, colour_at(wx, wy));
+    }
+  img.draw_agent(view / 2, view - 1, 3);  // heading 3: north, i.e. up
+  return img;
+}
+
+/// The whole w x h map as a picture, cell (x, y) in colour_at(x, y), with the agent at `p`.
+template <class ColourAt>
+TileImage map_picture(int w, int h, const Pose& p, ColourAt colour_at) {
+  TileImage img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.fill_cell(x, y, colour_at(x, y));
+  img.draw_agent(p.x, p.y, p.dir);
+  return img;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Shortest paths over (x, y, heading)
