@@ -10,6 +10,7 @@
 #include <random>
 
 #include "run_setup.hpp"
+#include "trainer_probe.hpp"
 #include "tgrl_core/algorithm.hpp"
 #include "tgrl_core/baselines.hpp"
 #include "tgrl_core/config.hpp"
@@ -200,20 +201,6 @@ TEST(Baselines, RefuseBadKeys) {
 }
 
 // ---------------------------------------------------------------- end to end, exact resume
-namespace {
-Vec probe(Trainer& t) {
-  auto actor = t.algorithm().make_actor(PolicyId::Main);
-  std::mt19937_64 rng(0);
-  Vec out;
-  for (int i = 0; i < 6; ++i) {
-    Vec obs(30, 0.f);
-    obs[i] = 1.f;
-    actor->act(obs, true, rng);
-    for (float x : actor->last_distribution()) out.push_back(x);
-  }
-  return out;
-}
-}  // namespace
 
 class EndToEnd : public ::testing::TestWithParam<std::string> {};
 TEST_P(EndToEnd, TrainsAndResumesExactly) {

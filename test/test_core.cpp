@@ -8,6 +8,7 @@
 #include <random>
 
 #include "run_setup.hpp"
+#include "trainer_probe.hpp"
 #include "tgrl_core/algorithm.hpp"
 #include "tgrl_core/checkpoint.hpp"
 #include "tgrl_core/config.hpp"
@@ -381,21 +382,6 @@ TEST(Checkpoint, CorruptFileIsRefused) {
   EXPECT_THROW(read_checkpoint(p), std::runtime_error);
 }
 
-namespace {
-// Main-policy action distributions along a fixed observation sequence.
-Vec probe(Trainer& t) {
-  auto actor = t.algorithm().make_actor(PolicyId::Main);
-  std::mt19937_64 rng(0);
-  Vec out;
-  for (int i = 0; i < 6; ++i) {
-    Vec obs(30, 0.f);
-    obs[i] = 1.f;
-    actor->act(obs, true, rng);
-    for (float x : actor->last_distribution()) out.push_back(x);
-  }
-  return out;
-}
-}  // namespace
 
 TEST(Checkpoint, ResumeContinuesExactly) {
   const auto path = write_tmp("tgrl_resume.yaml", kTinyRun);
