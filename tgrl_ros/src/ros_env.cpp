@@ -125,8 +125,9 @@ tgrl::StepResult SimLink::step(const tgrl::Vec& action) {
   }
 }
 
-tgrl::ActionDist SimLink::label() {
-  const uint64_t id = current_;
+tgrl::ActionDist SimLink::label() { return label_for(current_); }
+
+tgrl::ActionDist SimLink::label_for(uint64_t id) {
   for (;;) {
     wait_for([&] { return labels_.count(id) != 0; }, opt_.step_timeout, "teacher/action for step id " + id_str(id));
     try {
@@ -147,20 +148,7 @@ std::vector<tgrl::ActionDist> SimLink::episode_labels(size_t n) {
                                std::to_string(current_ + 1 - first) + " observations");
   std::vector<tgrl::ActionDist> out;
   out.reserve(n);
-  for (uint64_t id = first; id < first + n; ++id) {
-    for (;;) {
-      wait_for([&] { return labels_.count(id) != 0; }, opt_.step_timeout, "teacher/action for step id " + id_str(id));
-      try {
-        out.push_back(from_msg(*labels_.at(id), action_));
-        break;
-      } catch (const tgrl::InvalidInput& e) {
-        ++rejected_;
-        ROS_WARN_THROTTLE_NAMED(1.0, kLog, "%s: label for step %lu dropped: %s", ns_.c_str(),
-                                static_cast<unsigned long>(id), e.what());
-        labels_.erase(id);
-      }
-    }
-  }
+  for (uint64_t id = first; id < first + n; ++id) out.push_back(label_for(id));
   return out;
 }
 

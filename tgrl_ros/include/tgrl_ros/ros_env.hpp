@@ -71,6 +71,8 @@ class SimLink {
   template <class Ready>
   void wait_for(Ready ready, double timeout, const std::string& what);
   void prune();
+  /// Waits for the teacher's label of step `id` (dropping malformed ones); EpisodeAborted on timeout.
+  tgrl::ActionDist label_for(uint64_t id);
 
   std::string ns_;
   LinkOptions opt_;
