@@ -56,9 +56,13 @@ void SimNode::publish_extras(const tgrl::Env& env, const ros::Time& stamp) {
   if (hand_) hand_->publish(static_cast<const tgrl::envs::HandPen&>(env), stamp);
 }
 
-void SimNode::publish_observation(const tgrl::Observation& o, const std_msgs::Header& h) {
+void SimNode::publish_observation(const tgrl::Observation& o, const std_msgs::Header& h,
+                                  const tgrl::EnvStepResult* result) {
   if (&o != &last_obs_) last_obs_ = o;
+  // What the learner waits for first (the observation, then the result that completes a step),
+  // then the teacher's privileged observation and the visualisation topics, off its critical path.
   obs_pub_.publish(to_msg(o.student, student_spec_, cur_, h));
+  if (result) result_pub_.publish(*result);
   priv_pub_.publish(to_msg(o.teacher, teacher_spec_, cur_, h));
   publish_extras(*env_, h.stamp);
 }
@@ -107,13 +111,8 @@ void SimNode::do_step(const tgrl::Vec& action) {
   cur_ = StepIndex{acted.episode_seed, acted.episode, acted.step + 1, next_step_id_++, done};
   if (done) active_ = false;
   const auto h = make_header(frame_id_);
-  // What the learner waits for first (observation, then the result that completes the step),
-  // then the teacher's privileged observation and the visualisation topics, off its critical path.
-  last_obs_ = r.obs;
-  obs_pub_.publish(to_msg(r.obs.student, student_spec_, cur_, h));
-  result_pub_.publish(to_msg(r, acted, h));
-  priv_pub_.publish(to_msg(r.obs.teacher, teacher_spec_, cur_, h));
-  publish_extras(*env_, h.stamp);
+  const tgrl::EnvStepResult result = to_msg(r, acted, h);
+  publish_observation(r.obs, h, &result);
 }
 
 void SimNode::on_command(const tgrl::Command::ConstPtr& msg) {

@@ -53,7 +53,9 @@ class SimNode {
   /// Resets the env and publishes the first observation; returns it.
   tgrl::EnvObservation start_episode(uint64_t seed);
   void do_step(const tgrl::Vec& action);
-  void publish_observation(const tgrl::Observation& o, const std_msgs::Header& h);
+  /// Publishes `o` (and, for a step, its `result` right after the student observation).
+  void publish_observation(const tgrl::Observation& o, const std_msgs::Header& h,
+                           const tgrl::EnvStepResult* result = nullptr);
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<tgrl::Env> env_;
