@@ -9,12 +9,14 @@
   <arg name="overrides" default="" doc="space-separated key=value overrides (as given to the learner)"/>
   <arg name="mode" default="lockstep" doc="lockstep or realtime"/>
   <arg name="rate" default="25" doc="realtime rate in Hz"/>
+  <arg name="poll_wait" default="0" doc="s the sim polls for the next command before blocking (0.002 helps a lockstep sim that has a core to itself; 0: block at once)"/>
   <group ns="$(arg ns)">
     <node name="sim" pkg="tgrl" type="sim_node" required="true" output="screen">
       <param name="config" value="$(arg config)"/>
       <param name="overrides" value="$(arg overrides)"/>
       <param name="mode" value="$(arg mode)"/>
       <param name="rate" value="$(arg rate)"/>
+      <param name="poll_wait" type="double" value="$(arg poll_wait)"/>
     </node>
     <node name="teacher" pkg="tgrl" type="teacher_node" required="true" output="screen">
       <param name="config" value="$(arg config)"/>

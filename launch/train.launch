@@ -16,6 +16,8 @@
   <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
   <arg name="record" default="false" doc="rosbag record of the step stream (and for hand_pen joint_states, tactile, pen/goal poses, tf) into OUT/steps.bag"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
+  <arg name="poll_wait" default="auto" doc="s the sim and learner poll for their next lockstep message before blocking (cuts VM wake-up latency; needs a core each); auto: 0.002 for one lockstep sim started here, else 0; 0: block at once"/>
+  <arg name="poll_s" value="$(eval (0.002 if arg('mode') == 'lockstep' and int(arg('num_sims')) == 1 and arg('start_sims') and not arg('in_process') else 0.0) if arg('poll_wait') == 'auto' else float(arg('poll_wait')))"/>
   <arg name="defer_labels" default="true" doc="true: the learner acts on each observation at once and collects the episode's teacher labels at its end (teacher off the critical path); false: it waits for each step's label"/>
 
   <include if="$(eval not arg('in_process') and arg('start_sims'))" file="$(find tgrl)/launch/include/sims.launch">
@@ -23,6 +25,7 @@
     <arg name="config" value="$(arg config)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="overrides" value="$(arg overrides)"/>
+    <arg name="poll_wait" value="$(arg poll_s)"/>
   </include>
 
   <node name="learner" pkg="tgrl" type="learner_node" required="true" output="screen">
@@ -36,6 +39,7 @@
     <param name="namespaces" value="$(arg namespaces)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
     <param name="defer_labels" value="$(arg defer_labels)"/>
+    <param name="poll_wait" type="double" value="$(arg poll_s)"/>
   </node>
 
   <!-- The prefix creates OUT first (the learner may not have yet). -->

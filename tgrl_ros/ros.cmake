@@ -18,6 +18,7 @@ add_message_files(DIRECTORY msg FILES
   EnvObservation.msg
   PolicySnapshot.msg
   EnvStepResult.msg
+  EnvTransition.msg
   TactileArray.msg
   TrainingStats.msg
 )

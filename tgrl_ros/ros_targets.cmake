@@ -7,6 +7,7 @@ add_library(tgrl_ros_base STATIC
   ${TGRL_ROS_DIR}/src/convert.cpp
   ${TGRL_ROS_DIR}/src/node_config.cpp
   ${TGRL_ROS_DIR}/src/sim_node.cpp
+  ${TGRL_ROS_DIR}/src/spin.cpp
   ${TGRL_ROS_DIR}/src/hand_publisher.cpp
   ${TGRL_ROS_DIR}/src/teacher_node.cpp
 )

@@ -7,7 +7,7 @@ import unittest
 
 import rospy
 import rostest
-from tgrl.msg import ActionDistribution, Command, EnvObservation, EnvStepResult
+from tgrl.msg import ActionDistribution, Command, EnvObservation, EnvStepResult, EnvTransition
 from tgrl.srv import Reset
 
 NS = "/sim0/"
@@ -16,11 +16,12 @@ NS = "/sim0/"
 class Stream:
     def __init__(self):
         self.lock = threading.Lock()
-        self.obs, self.priv, self.results, self.labels = {}, {}, {}, {}
+        self.obs, self.priv, self.results, self.labels, self.transitions = {}, {}, {}, {}, {}
         rospy.Subscriber(NS + "observation", EnvObservation, self.put(self.obs), tcp_nodelay=True)
         rospy.Subscriber(NS + "privileged/observation", EnvObservation, self.put(self.priv), tcp_nodelay=True)
         rospy.Subscriber(NS + "step_result", EnvStepResult, self.put(self.results), tcp_nodelay=True)
         rospy.Subscriber(NS + "teacher/action", ActionDistribution, self.put(self.labels), tcp_nodelay=True)
+        rospy.Subscriber(NS + "transition", EnvTransition, self.put_transition, tcp_nodelay=True)
         self.cmd = rospy.Publisher(NS + "command", Command, queue_size=10)
         rospy.wait_for_service(NS + "reset", timeout=30)
         self.reset_srv = rospy.ServiceProxy(NS + "reset", Reset)
@@ -34,6 +35,10 @@ class Stream:
             with self.lock:
                 d[m.step_id] = m
         return cb
+
+    def put_transition(self, m):
+        with self.lock:
+            self.transitions[m.result.step_id] = m
 
     def wait(self, d, step_id, timeout=3.0):
         deadline = time.time() + timeout
@@ -99,9 +104,17 @@ class Contract(unittest.TestCase):
         self.assertIsNotNone(nxt)
         self.assertEqual(nxt.step, 1)
         self.assertIsNotNone(self.s.wait(self.s.labels, sid + 1), "teacher did not label step 1")
+        # The transition (what the learner waits for) is the same result and next observation.
+        t = self.s.wait(self.s.transitions, sid)
+        self.assertIsNotNone(t, "no transition for step id %d" % sid)
+        self.assertEqual((t.result.step_id, t.result.reward, t.result.terminated, t.result.truncated),
+                         (res.step_id, res.reward, res.terminated, res.truncated))
+        self.assertEqual(t.observation.step_id, sid + 1)
+        self.assertEqual(list(t.observation.data), list(nxt.data))
         # A second command for the same (now old) step id is refused.
         self.s.send(sid, [1.0])
         self.assertIsNone(self.s.wait(self.s.results, sid + 1, timeout=0.5))
+        self.assertIsNone(self.s.wait(self.s.transitions, sid + 1, timeout=0.1))
 
     def test_teacher_labels_every_step_and_leads_to_the_goal(self):
         r = self.s.reset_srv(seed=11)

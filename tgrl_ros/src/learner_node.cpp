@@ -35,6 +35,7 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   lo.reset_timeout = get_positive(pnh_, "reset_timeout", 10.0);
   lo.connect_timeout = get_positive(pnh_, "connect_timeout", 60.0);
   pnh_.param("defer_labels", lo.defer_labels, true);  // false: wait for each step's label before stepping
+  lo.poll_wait = get_poll_wait(pnh_, lo.poll_wait);
   std::vector<std::string> namespaces = get_string_list(pnh_, "namespaces");
   if (namespaces.empty()) {
     int n = 1;

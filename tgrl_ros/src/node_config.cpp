@@ -58,4 +58,12 @@ NodeConfig load_node_config(const ros::NodeHandle& pnh, bool env_name_suffices, 
   return c;
 }
 
+double get_poll_wait(const ros::NodeHandle& pnh, double def) {
+  double v = def;
+  pnh.param("poll_wait", v, def);
+  if (!(v >= 0.0 && v <= 0.1))
+    throw tgrl::ConfigError("rosparam " + pnh.resolveName("poll_wait") + ": " + std::to_string(v) + " outside [0, 0.1] s");
+  return v;
+}
+
 }  // namespace tgrl_ros

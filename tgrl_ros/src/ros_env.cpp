@@ -1,5 +1,7 @@
 #include "tgrl_ros/ros_env.hpp"
 
+#include <thread>
+
 #include "tgrl/Command.h"
 #include "tgrl/Reset.h"
 #include "tgrl_ros/convert.hpp"
@@ -16,8 +18,7 @@ SimLink::SimLink(const std::string& ns, const tgrl::Env& spec_env, LinkOptions o
   nh_.setCallbackQueue(&queue_);
   const auto hints = ros::TransportHints().tcpNoDelay();
   cmd_pub_ = nh_.advertise<tgrl::Command>("command", 100);
-  obs_sub_ = nh_.subscribe("observation", 100, &SimLink::on_obs, this, hints);
-  result_sub_ = nh_.subscribe("step_result", 100, &SimLink::on_result, this, hints);
+  transition_sub_ = nh_.subscribe("transition", 100, &SimLink::on_transition, this, hints);
   if (opt_.need_teacher) label_sub_ = nh_.subscribe("teacher/action", 100, &SimLink::on_label, this, hints);
   reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
 }
@@ -27,14 +28,14 @@ void SimLink::wait_connected() {
   for (;;) {
     const bool srv = reset_client_.exists();
     const bool cmd = cmd_pub_.getNumSubscribers() > 0;
-    const bool obs = obs_sub_.getNumPublishers() > 0 && result_sub_.getNumPublishers() > 0;
+    const bool obs = transition_sub_.getNumPublishers() > 0;
     const bool lab = !opt_.need_teacher || label_sub_.getNumPublishers() > 0;
     if (srv && cmd && obs && lab) break;
     if (!ros::ok()) throw Shutdown("shutdown while waiting for " + ns_);
     if (ros::WallTime::now() > end)
       throw std::runtime_error(ns_ + ": sim/teacher nodes not connected after " + std::to_string(opt_.connect_timeout) +
                                " s (reset service " + (srv ? "ok" : "missing") + ", command subscriber " +
-                               (cmd ? "ok" : "missing") + ", observation/step_result " + (obs ? "ok" : "missing") +
+                               (cmd ? "ok" : "missing") + ", transition " + (obs ? "ok" : "missing") +
                                ", teacher/action " + (lab ? "ok" : "missing") + ")");
     queue_.callAvailable(ros::WallDuration(0.05));
   }
@@ -44,32 +45,33 @@ void SimLink::wait_connected() {
 
 template <class Ready>
 void SimLink::wait_for(Ready ready, double timeout, const std::string& what) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  const ros::WallTime start = ros::WallTime::now();
+  const ros::WallTime poll_end = start + ros::WallDuration(opt_.poll_wait);
+  const ros::WallTime end = start + ros::WallDuration(timeout);
   for (;;) {
     if (ready()) return;
     if (!ros::ok()) throw Shutdown("shutdown while waiting for " + what);
-    if (ros::WallTime::now() > end) {
+    const ros::WallTime now = ros::WallTime::now();
+    if (now > end) {
       active_ = false;
       throw tgrl::EpisodeAborted(nh_.getNamespace() + ": no " + what + " within " + std::to_string(timeout) + " s");
     }
-    queue_.callAvailable(ros::WallDuration(0.002));
+    // Poll first (the awaited message normally comes within the step's time), then block.
+    const bool poll = now < poll_end;
+    queue_.callAvailable(ros::WallDuration(poll ? 0.0 : 0.002));
+    if (poll) std::this_thread::yield();
   }
 }
 
 void SimLink::prune() {
-  obs_.erase(obs_.begin(), obs_.lower_bound(current_));
-  results_.erase(results_.begin(), results_.lower_bound(current_));
+  transitions_.erase(transitions_.begin(), transitions_.lower_bound(current_));
   // Labels: the whole current episode's, for a deferred episode_labels().
   labels_.erase(labels_.begin(), labels_.lower_bound(opt_.defer_labels ? episode_start_ : current_));
 }
 
-void SimLink::on_obs(const tgrl::EnvObservation::ConstPtr& m) {
-  if (m->step_id < current_) return;  // an earlier step's copy (e.g. the reset observation)
-  if (obs_.size() < 1000) obs_[m->step_id] = m;
-}
-void SimLink::on_result(const tgrl::EnvStepResult::ConstPtr& m) {
-  if (m->step_id < current_) return;
-  if (results_.size() < 1000) results_[m->step_id] = m;
+void SimLink::on_transition(const tgrl::EnvTransition::ConstPtr& m) {
+  if (m->result.step_id < current_) return;  // an earlier step's (never asked for again)
+  if (transitions_.size() < 1000) transitions_[m->result.step_id] = m;
 }
 void SimLink::on_label(const tgrl::ActionDistribution::ConstPtr& m) {
   if (m->step_id < (opt_.defer_labels ? episode_start_ : current_)) return;  // stale: never used
@@ -80,8 +82,15 @@ tgrl::Observation SimLink::reset(uint64_t seed) {
   queue_.callAvailable();  // take in whatever is pending first
   tgrl::Reset srv;
   srv.request.seed = seed;
-  if (!reset_client_.isValid()) reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
-  if (!reset_client_.waitForExistence(ros::Duration(opt_.reset_timeout)) || !reset_client_.call(srv)) {
+  // The persistent connection is used as it is (waitForExistence asks the master and opens a probe
+  // connection: ~3 ms per episode); only a dropped one (e.g. a restarted sim) is waited for anew.
+  bool called = reset_client_.isValid() && reset_client_.call(srv);
+  if (!called) {
+    if (!ros::ok()) throw Shutdown("shutdown during reset of " + ns_);
+    reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
+    called = reset_client_.waitForExistence(ros::Duration(opt_.reset_timeout)) && reset_client_.call(srv);
+  }
+  if (!called) {
     if (!ros::ok()) throw Shutdown("shutdown during reset of " + ns_);
     reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
     throw tgrl::EpisodeAborted(nh_.getNamespace() + ": reset service call failed");
@@ -105,11 +114,14 @@ tgrl::StepResult SimLink::step(const tgrl::Vec& action) {
   const uint64_t id = current_;
   cmd_pub_.publish(to_command(action, id, make_header()));
   for (;;) {
-    wait_for([&] { return results_.count(id) && obs_.count(id + 1); }, opt_.step_timeout,
-             "step_result " + id_str(id) + " and observation " + id_str(id + 1));
+    wait_for([&] { return transitions_.count(id) != 0; }, opt_.step_timeout, "transition for step id " + id_str(id));
     try {
-      tgrl::StepResult r = from_msg(*results_.at(id));
-      r.obs.student = from_msg(*obs_.at(id + 1), student_);
+      const tgrl::EnvTransition& t = *transitions_.at(id);
+      if (t.observation.step_id != id + 1)
+        throw tgrl::InvalidInput("transition's observation has step id " + id_str(t.observation.step_id) +
+                                 ", expected " + id_str(id + 1));
+      tgrl::StepResult r = from_msg(t.result);
+      r.obs.student = from_msg(t.observation, student_);
       current_ = id + 1;
       if (r.terminated || r.truncated) active_ = false;
       ++steps_;
@@ -119,8 +131,7 @@ tgrl::StepResult SimLink::step(const tgrl::Vec& action) {
       ++rejected_;
       ROS_WARN_THROTTLE_NAMED(1.0, kLog, "%s: step %lu: malformed message dropped: %s", ns_.c_str(),
                               static_cast<unsigned long>(id), e.what());
-      results_.erase(id);
-      obs_.erase(id + 1);
+      transitions_.erase(id);
     }
   }
 }

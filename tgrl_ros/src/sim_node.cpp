@@ -27,6 +27,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   if (!(rate > 0.0 && rate <= 10000.0))
     throw tgrl::ConfigError("rosparam " + pnh_.resolveName("rate") + ": " + std::to_string(rate) + " outside (0, 10000]");
   pnh_.param<std::string>("frame_id", frame_id_, "world");
+  poll_wait_ = get_poll_wait(pnh_, 0.0);
   // In lockstep with a teacher in the run config, the first reset waits (up to ~wait_for_teacher
   // s, default 10) until the teacher node has subscribed to privileged/observation, so it cannot
   // miss the first episode's observations (the learner only sees the teacher's publisher).
@@ -41,6 +42,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   obs_pub_ = nh_.advertise<tgrl::EnvObservation>("observation", 100);
   priv_pub_ = nh_.advertise<tgrl::EnvObservation>("privileged/observation", 100);
   result_pub_ = nh_.advertise<tgrl::EnvStepResult>("step_result", 100);
+  transition_pub_ = nh_.advertise<tgrl::EnvTransition>("transition", 100);
   cmd_sub_ = nh_.subscribe("command", 100, &SimNode::on_command, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset", &SimNode::on_reset, this);
   if (const auto* hand = dynamic_cast<const tgrl::envs::HandPen*>(env_.get()))
@@ -59,10 +61,19 @@ void SimNode::publish_extras(const tgrl::Env& env, const ros::Time& stamp) {
 void SimNode::publish_observation(const tgrl::Observation& o, const std_msgs::Header& h,
                                   const tgrl::EnvStepResult* result) {
   if (&o != &last_obs_) last_obs_ = o;
-  // What the learner waits for first (the observation, then the result that completes a step),
-  // then the teacher's privileged observation and the visualisation topics, off its critical path.
-  obs_pub_.publish(to_msg(o.student, student_spec_, cur_, h));
-  if (result) result_pub_.publish(*result);
+  // What the learner waits for first (a step's result with the observation after it, as one
+  // transition), then the separate student topics, the teacher's privileged observation and the
+  // visualisation topics, off its critical path. ros::Publisher serializes only for subscribers.
+  if (!result) {
+    obs_pub_.publish(to_msg(o.student, student_spec_, cur_, h));
+  } else {
+    tgrl::EnvTransition t;
+    t.result = *result;
+    t.observation = to_msg(o.student, student_spec_, cur_, h);
+    if (transition_pub_.getNumSubscribers() > 0) transition_pub_.publish(t);
+    obs_pub_.publish(t.observation);
+    result_pub_.publish(t.result);
+  }
   priv_pub_.publish(to_msg(o.teacher, teacher_spec_, cur_, h));
   publish_extras(*env_, h.stamp);
 }

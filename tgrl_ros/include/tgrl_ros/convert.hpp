@@ -16,6 +16,7 @@
 #include "tgrl/Command.h"
 #include "tgrl/EnvObservation.h"
 #include "tgrl/EnvStepResult.h"
+#include "tgrl/EnvTransition.h"
 #include "tgrl/TactileArray.h"
 #include "tgrl_core/types.hpp"
 #include "tgrl_envs/hand_pen.hpp"

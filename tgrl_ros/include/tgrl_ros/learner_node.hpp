@@ -17,6 +17,7 @@
 //                                first). One namespace reproduces in-process training exactly;
 //                                N namespaces reproduce in-process train.collectors=N.
 //   ~step_timeout, ~reset_timeout, ~connect_timeout   seconds (5, 10, 60)
+//   ~poll_wait                   s to poll for an awaited step before blocking (default 0; spin.hpp)
 #pragma once
 #include <memory>
 #include <string>

@@ -23,6 +23,10 @@ struct NodeConfig {
 /// invalid, or an override is malformed. Logs the resolved values.
 NodeConfig load_node_config(const ros::NodeHandle& pnh, bool env_name_suffices, const std::string& logger);
 
+/// ~poll_wait: seconds a lockstep node polls for its next message before blocking (spin.hpp),
+/// in [0, 0.1]; `def` when unset. Throws tgrl::ConfigError outside the range.
+double get_poll_wait(const ros::NodeHandle& pnh, double def);
+
 /// A list-or-string parameter as a list of strings (empty if unset).
 std::vector<std::string> get_string_list(const ros::NodeHandle& pnh, const std::string& name);
 

@@ -4,8 +4,8 @@
 // queue, serviced only by the thread that waits on it (so several links can run in parallel
 // threads without locks).
 //   reset(seed): calls the sim's `reset` service; the returned observation's step id becomes current.
-//   step(a):     publishes Command{current step id, a} and waits for the EnvStepResult of that id
-//                and the EnvObservation of id + 1.
+//   step(a):     publishes Command{current step id, a} and waits for the sim's EnvTransition of
+//                that id (its EnvStepResult and the EnvObservation of id + 1, in one message).
 //   label():     waits for the teacher's ActionDistribution for exactly the current step id.
 //   episode_labels(n): the labels of the episode's n observations (step ids from the reset
 //                observation's on), waiting only for those not in yet. With defer_labels (the
@@ -28,7 +28,7 @@
 
 #include "tgrl/ActionDistribution.h"
 #include "tgrl/EnvObservation.h"
-#include "tgrl/EnvStepResult.h"
+#include "tgrl/EnvTransition.h"
 #include "tgrl_core/env.hpp"
 #include "tgrl_core/teacher.hpp"
 
@@ -40,6 +40,7 @@ struct LinkOptions {
   double connect_timeout = 30.0;  // s to wait for the sim and teacher nodes at start
   bool need_teacher = true;       // wait for a teacher/action publisher at start
   bool defer_labels = true;       // RosTeacher collects the episode's labels at its end (see above)
+  double poll_wait = 0.0;         // s to poll (yielding) for an awaited message before blocking (spin.hpp)
 };
 
 /// Thrown when ROS shuts down while a link waits (not an EpisodeAborted: training stops).
@@ -51,8 +52,8 @@ class SimLink {
  public:
   /// `ns` is the sim's namespace ("sim0", "/robot1/sim"); specs come from the locally built env.
   SimLink(const std::string& ns, const tgrl::Env& spec_env, LinkOptions opt);
-  /// Blocks until the reset service, the command subscriber and the observation / step_result
-  /// (and teacher/action) publishers are connected. Throws std::runtime_error after connect_timeout.
+  /// Blocks until the reset service, the command subscriber and the transition (and
+  /// teacher/action) publishers are connected. Throws std::runtime_error after connect_timeout.
   void wait_connected();
   tgrl::Observation reset(uint64_t seed);
   tgrl::StepResult step(const tgrl::Vec& action);
@@ -64,8 +65,7 @@ class SimLink {
   uint64_t steps() const { return steps_; }
 
  private:
-  void on_obs(const tgrl::EnvObservation::ConstPtr& m);
-  void on_result(const tgrl::EnvStepResult::ConstPtr& m);
+  void on_transition(const tgrl::EnvTransition::ConstPtr& m);
   void on_label(const tgrl::ActionDistribution::ConstPtr& m);
   /// Services the queue until `ready()` or the timeout (then throws EpisodeAborted with `what`).
   template <class Ready>
@@ -81,10 +81,9 @@ class SimLink {
   ros::CallbackQueue queue_;
   ros::NodeHandle nh_;
   ros::Publisher cmd_pub_;
-  ros::Subscriber obs_sub_, result_sub_, label_sub_;
+  ros::Subscriber transition_sub_, label_sub_;
   ros::ServiceClient reset_client_;
-  std::map<uint64_t, tgrl::EnvObservation::ConstPtr> obs_;
-  std::map<uint64_t, tgrl::EnvStepResult::ConstPtr> results_;
+  std::map<uint64_t, tgrl::EnvTransition::ConstPtr> transitions_;  // by result.step_id
   std::map<uint64_t, tgrl::ActionDistribution::ConstPtr> labels_;
   uint64_t current_ = 0;
   uint64_t episode_start_ = 0;  // the reset observation's step id (labels are kept from here)

@@ -1,6 +1,7 @@
 // sim_node: hosts any registered environment and serves it on the step-id protocol.
 //   publishes  observation (EnvObservation, student), privileged/observation (teacher's),
-//              step_result (EnvStepResult)
+//              step_result (EnvStepResult), transition (EnvTransition: a step's result and the
+//              observation after it in one message, what the learner waits for)
 //   subscribes command (Command for a step id)
 //   service    reset (Reset: seed -> first observation)
 // Private parameters: ~config / ~env / ~overrides / ~seed (node_config.hpp; only `env:` is read),
@@ -12,6 +13,8 @@
 //              reset service still works).
 //   ~rate      realtime rate in Hz (default 25)
 //   ~frame_id  header frame id (default "world")
+//   ~poll_wait s to poll for the next command after each callback before blocking (spin.hpp;
+//              default 0: block at once, as ros::spin)
 // For hand_pen it also publishes joint_states, tactile, privileged/{pen,goal}_pose and tf, and sets
 // robot_description (tgrl_ros/hand_publisher.hpp).
 // Malformed commands (size, NaN/Inf, out of range) are refused with a throttled warning; the node
@@ -39,6 +42,8 @@ class SimNode {
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
   virtual ~SimNode() = default;
   const tgrl::Env& env() const { return *env_; }
+  /// ~poll_wait: what main() passes to spin_polling (default 0).
+  double poll_wait() const { return poll_wait_; }
 
  protected:
   /// Hook for env-specific topics, called after every reset and step with the same stamp as the
@@ -53,7 +58,7 @@ class SimNode {
   /// Resets the env and publishes the first observation; returns it.
   tgrl::EnvObservation start_episode(uint64_t seed);
   void do_step(const tgrl::Vec& action);
-  /// Publishes `o` (and, for a step, its `result` right after the student observation).
+  /// Publishes `o` (for a step with its `result`: first the two as one transition, then each).
   void publish_observation(const tgrl::Observation& o, const std_msgs::Header& h,
                            const tgrl::EnvStepResult* result = nullptr);
 
@@ -63,7 +68,8 @@ class SimNode {
   tgrl::ActionSpec action_spec_;
   Mode mode_ = Mode::Lockstep;
   std::string frame_id_;
-  ros::Publisher obs_pub_, priv_pub_, result_pub_;
+  double poll_wait_ = 0;
+  ros::Publisher obs_pub_, priv_pub_, result_pub_, transition_pub_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_;
   ros::Timer timer_;

@@ -1,0 +1,25 @@
+// Low-latency callback servicing for the lockstep step loop.
+//
+// On a virtual machine an idle vCPU halts, and waking it for the next message (a Command for the
+// sim, a step's transition for the learner) costs tens to hundreds of microseconds per hop; in
+// lockstep the next message normally comes well within a millisecond. So after each callback the
+// waiting thread first polls the queue (yielding the CPU to any other runnable thread on each
+// turn) for up to `poll_s` seconds, and only then blocks. poll_s = 0 is plain ros::spin
+// behaviour. The cost is at most poll_s of a core per message that does not come, and polling
+// pays only while each polling thread has a core to itself: on the 2-core machine one lockstep
+// sim and the learner gain (hand_pen 420 -> 470 env steps/s), but two sims and two learner
+// threads lose (670 -> 470). So the nodes default to 0 and train.launch turns it on (2 ms) for
+// one lockstep sim only.
+#pragma once
+#include <ros/callback_queue.h>
+
+namespace tgrl_ros {
+
+/// Services `q` until ros::ok() is false, polling for up to `poll_s` after each callback.
+void spin_polling(ros::CallbackQueue& q, double poll_s);
+
+/// One wait: true once a callback of `q` was called, polling for up to `poll_s` and then blocking
+/// for up to `block_s`; false if nothing came.
+bool call_one_polling(ros::CallbackQueue& q, double poll_s, double block_s);
+
+}  // namespace tgrl_ros
