@@ -16,7 +16,8 @@
   <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
   <arg name="record" default="false" doc="rosbag record of the step stream (and for hand_pen joint_states, tactile, pen/goal poses, tf) into OUT/steps.bag"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
-  <arg name="poll_wait" default="auto" doc="s the sim and learner poll for their next lockstep message before blocking (cuts VM wake-up latency; needs a core each); auto: 0.002 for one lockstep sim started here, else 0; 0: block at once"/>
+  <arg name="poll_wait" default="auto" doc="s the learner polls for each awaited step before blocking (cuts the VM's wake-up latency; costs a core while waiting); auto: 0.002 for one lockstep sim started here, else 0 (with two sims on 2 cores it slows collection); 0: block at once"/>
+  <arg name="sim_poll_wait" default="0" doc="s each sim polls for its next command before blocking (default 0: measured slower on 2 cores, where the teacher needs the time)"/>
   <arg name="poll_s" value="$(eval (0.002 if arg('mode') == 'lockstep' and int(arg('num_sims')) == 1 and arg('start_sims') and not arg('in_process') else 0.0) if arg('poll_wait') == 'auto' else float(arg('poll_wait')))"/>
   <arg name="defer_labels" default="true" doc="true: the learner acts on each observation at once and collects the episode's teacher labels at its end (teacher off the critical path); false: it waits for each step's label"/>
 
@@ -25,7 +26,7 @@
     <arg name="config" value="$(arg config)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="overrides" value="$(arg overrides)"/>
-    <arg name="poll_wait" value="$(arg poll_s)"/>
+    <arg name="poll_wait" value="$(arg sim_poll_wait)"/>
   </include>
 
   <node name="learner" pkg="tgrl" type="learner_node" required="true" output="screen">

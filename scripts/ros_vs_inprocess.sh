@@ -6,7 +6,7 @@
 #   scripts/ros_vs_inprocess.sh [CONFIG] [STEPS] [extra key=value overrides...]
 # TGRL_SIMS=N (default 1): N sim namespaces vs in-process train.collectors=N.
 # TGRL_REPEAT=N (default 1): N alternating pairs; prints the median ratio and the best-of ratio.
-# TGRL_POLL=S: train.launch poll_wait for sim and learner (default auto: 0.002 s for one sim, else 0).
+# TGRL_POLL=S: train.launch poll_wait, the learner's (default auto: 0.002 s for one sim, else 0).
 # TGRL_DEFER=false: the learner waits for each step's teacher label (default true: labels are
 # collected at the end of each episode, the teacher off the critical path).
 # Needs the catkin workspace (scripts/build.sh). Prints one line per way and run, and the ratios.

@@ -6,10 +6,11 @@
 // waiting thread first polls the queue (yielding the CPU to any other runnable thread on each
 // turn) for up to `poll_s` seconds, and only then blocks. poll_s = 0 is plain ros::spin
 // behaviour. The cost is at most poll_s of a core per message that does not come, and polling
-// pays only while each polling thread has a core to itself: on the 2-core machine one lockstep
-// sim and the learner gain (hand_pen 420 -> 470 env steps/s), but two sims and two learner
-// threads lose (670 -> 470). So the nodes default to 0 and train.launch turns it on (2 ms) for
-// one lockstep sim only.
+// pays only while the polling thread has a core to itself. Measured on the 2-core machine
+// (hand_pen, scripts/ros_vs_inprocess.sh): the learner polling for one lockstep sim, 420 -> 480
+// env steps/s; the sim polling too, only ~450 (the teacher node loses its time); the learner's two
+// threads polling for two sims, 720 -> 520. So the nodes default to 0 and train.launch turns it
+// on (2 ms) for the learner of one lockstep sim only.
 #pragma once
 #include <ros/callback_queue.h>
 
