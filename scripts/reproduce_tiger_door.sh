@@ -13,13 +13,13 @@ bin=${TGRL_TRAIN:-.ws/devel/lib/tgrl/tgrl_train}  # TGRL_TRAIN picks another bui
 mkdir -p "$out"
 jobs_file=$(mktemp)
 for s in 0 1 2; do
-  echo "tgrl_p100_s$s config/tiger_door/tgrl.yaml $s teacher.success_rate=1.0" >> "$jobs_file"
-  echo "tsl_p100_s$s config/tiger_door/tsl.yaml $s teacher.success_rate=1.0" >> "$jobs_file"
-done
-for s in 0 1 2; do
-  for p in 0.8 0.4; do
-    echo "tgrl_p${p/0./}_s$s config/tiger_door/tgrl.yaml $s teacher.success_rate=$p" >> "$jobs_file"
+  for p in 1.0 0.8 0.4; do
+    name=tgrl_p${p/0./}_s$s; [[ $p == 1.0 ]] && name=tgrl_p100_s$s
+    echo "$name config/tiger_door/tgrl.yaml $s teacher.success_rate=$p" >> "$jobs_file"
   done
+done
+for s in 0 1 2; do  # TSL last: it never reaches the target, so it always runs the whole budget
+  echo "tsl_p100_s$s config/tiger_door/tsl.yaml $s teacher.success_rate=1.0" >> "$jobs_file"
 done
 run_one() {
   local name=$1 cfg=$2 seed=$3 ov=$4; shift 4
