@@ -28,7 +28,7 @@ algo:
 train:
   env_steps: 200000    # ~1.5 h here; not measured to convergence: TGRL seed 0 was still 0% at 21.6k steps (600 s, shared 2-core box; teacher agreement 0.58 and rising)
   episodes_per_iter: 5
-  updates_per_iter: 500  # the paper's (as config/tiger_door)
+  updates_per_iter: 200  # paper: 500 (CPU budget, as config/tiger_door)
   window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
   window_sampling: episodes  # each episode equally likely, a window inside it
   batch: 32

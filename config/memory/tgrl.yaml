@@ -33,7 +33,7 @@ algo:
 train:
   env_steps: 60000     # ~1 h here; TGRL seed 0 reaches the ~50% imitation plateau by 6k steps (250 s), not measured beyond 10k
   episodes_per_iter: 5
-  updates_per_iter: 500  # the paper's (as config/tiger_door)
+  updates_per_iter: 200  # paper: 500 (CPU budget, as config/tiger_door)
   window: 25             # windows of <= 25 steps (zero initial state); 0: whole episodes
   window_sampling: episodes  # each episode equally likely, a window inside it
   batch: 32

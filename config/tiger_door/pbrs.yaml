@@ -27,7 +27,7 @@ algo:
 train:
   env_steps: 20000      # the paper plots Tiger Door to 25k
   episodes_per_iter: 5
-  updates_per_iter: 500  # the paper's; 200 left the 40% teacher's seed 2 at 0.53 (see README)
+  updates_per_iter: 200  # paper: 500; 100 left seed 0 at imitation level (see README)
   window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
   window_sampling: episodes  # each episode equally likely, a window inside it
   batch: 32
