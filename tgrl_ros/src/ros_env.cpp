@@ -1,10 +1,9 @@
 #include "tgrl_ros/ros_env.hpp"
 
-#include <thread>
-
 #include "tgrl/Command.h"
 #include "tgrl/Reset.h"
 #include "tgrl_ros/convert.hpp"
+#include "tgrl_ros/spin.hpp"
 
 namespace tgrl_ros {
 
@@ -57,9 +56,7 @@ void SimLink::wait_for(Ready ready, double timeout, const std::string& what) {
       throw tgrl::EpisodeAborted(nh_.getNamespace() + ": no " + what + " within " + std::to_string(timeout) + " s");
     }
     // Poll first (the awaited message normally comes within the step's time), then block.
-    const bool poll = now < poll_end;
-    queue_.callAvailable(ros::WallDuration(poll ? 0.0 : 0.002));
-    if (poll) std::this_thread::yield();
+    call_one_polling(queue_, now < poll_end ? (poll_end - now).toSec() : 0.0, 0.002);
   }
 }
 

@@ -70,7 +70,7 @@ void SimNode::publish_observation(const tgrl::Observation& o, const std_msgs::He
     tgrl::EnvTransition t;
     t.result = *result;
     t.observation = to_msg(o.student, student_spec_, cur_, h);
-    if (transition_pub_.getNumSubscribers() > 0) transition_pub_.publish(t);
+    transition_pub_.publish(t);
     obs_pub_.publish(t.observation);
     result_pub_.publish(t.result);
   }
