@@ -16,7 +16,7 @@ algo:
   tau: 0.005
   lr: 3.0e-4
   entropy: 1.0       # fixed entropy weight; 0.1 lets the policy saturate on a wrong action before Q_I is fit
-  epsilon: 0.1
+  epsilon: 0.3       # uniform-random actions while collecting (prototype 0.1; 0.1 left the 40%-teacher seed 2 at 0.53)
   ce_clip: 18.0
   net:
     recurrent: true
