@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include "run_setup.hpp"
 #include "trainer_probe.hpp"
@@ -295,6 +296,94 @@ TEST(ReplayBuffer, SaveLoadRoundTrip) {
   EXPECT_EQ(b.episodes()[1].truncated, true);
 }
 
+namespace {
+// obs = [goal, achieved, goal again]; achieved = the step index, goal = 10; reward =
+// -|achieved' - goal| - 5 (the -5 stands for a goal-independent term such as a drop penalty).
+GoalSpace toy_goals() {
+  GoalSpace g;
+  g.goal_offsets = {0, 2};
+  g.achieved_offset = 1;
+  g.size = 1;
+  g.reward = [](const float* a, const float* goal) { return -std::abs(static_cast<double>(*a) - *goal); };
+  return g;
+}
+Episode goal_episode(int64_t L) {
+  Episode e;
+  for (int64_t t = 0; t <= L; ++t) {
+    e.obs.insert(e.obs.end(), {10.f, static_cast<float>(t), 10.f});
+    e.teacher.insert(e.teacher.end(), {1.f, 0.f, 0.f});
+    if (t < L) {
+      e.actions.push_back(0.f);
+      e.rewards.push_back(-std::abs(static_cast<float>(t + 1) - 10.f) - 5.f);
+    }
+  }
+  e.truncated = true;
+  return e;
+}
+}  // namespace
+
+TEST(ReplayBuffer, HindsightRelabelsGoalsAndRewardsFromALaterStep) {
+  ReplayConfig cfg;
+  cfg.window = 3;
+  cfg.her_ratio = 1.0;
+  cfg.goals = toy_goals();
+  ReplayBuffer buf(3, 1, 3, cfg);
+  buf.add(goal_episode(8));
+  std::mt19937_64 rng(3);
+  std::set<float> goals_seen;
+  for (int r = 0; r < 50; ++r) {
+    SequenceBatch b = buf.sample(4, 0.9, rng);
+    for (int64_t i = 0; i < b.num_transitions(); ++i) {
+      const float* o = &b.obs[b.cur[i] * 3];
+      const float* n = &b.obs[b.next[i] * 3];
+      const float g = o[0];
+      EXPECT_EQ(o[2], g);  // every copy of the goal is replaced
+      EXPECT_EQ(n[0], g);  // the same goal along the sequence
+      EXPECT_GE(g, 1.f);
+      EXPECT_LE(g, 8.f);  // achieved at a step of this episode
+      EXPECT_FLOAT_EQ(b.reward[i], -std::abs(n[1] - g) - 5.f);
+      goals_seen.insert(g);
+    }
+  }
+  EXPECT_EQ(goals_seen.size(), 8u);  // every later step is drawn
+
+  // A window's goal comes from after its first step: a window starting at step s gets g >= s + 1.
+  std::vector<std::array<int64_t, 3>> seqs{{0, 5, 3}};
+  SequenceBatch fixed = buf.pack(seqs, 0.9, {1.0}, {6});
+  EXPECT_EQ(fixed.obs[0], 6.f);
+  EXPECT_FLOAT_EQ(fixed.reward[0], -std::abs(6.f - 6.f) - 5.f);  // step 5 -> achieved 6 = the goal
+  EXPECT_THROW(buf.pack(seqs, 0.9, {1.0}, {9}), std::out_of_range);
+}
+
+TEST(ReplayBuffer, HindsightOffKeepsStoredGoalsAndRatioIsRespected) {
+  ReplayConfig off;
+  off.window = 3;
+  ReplayBuffer plain(3, 1, 3, off);
+  plain.add(goal_episode(8));
+  ReplayConfig half = off;
+  half.her_ratio = 0.5;
+  half.goals = toy_goals();
+  ReplayBuffer her(3, 1, 3, half);
+  her.add(goal_episode(8));
+  std::mt19937_64 rng(4);
+  int64_t relabelled = 0, sequences = 0;
+  for (int r = 0; r < 200; ++r) {
+    SequenceBatch a = plain.sample(4, 0.9, rng);
+    for (int64_t p = 0; p < a.num_positions(); ++p) EXPECT_EQ(a.obs[p * 3], 10.f);
+    SequenceBatch b = her.sample(4, 0.9, rng);
+    for (int64_t p = 0; p < b.batch_sizes[0]; ++p) relabelled += b.obs[p * 3] != 10.f, ++sequences;
+  }
+  // Goal 10 is never achieved in this episode (achieved <= 8), so a changed goal = relabelled.
+  EXPECT_NEAR(static_cast<double>(relabelled) / sequences, 0.5, 0.06);
+
+  ReplayConfig bad = half;
+  bad.goals = {};
+  EXPECT_THROW(ReplayBuffer(3, 1, 3, bad), std::invalid_argument);
+  bad.goals = toy_goals();
+  bad.goals.goal_offsets = {0, 3};  // outside a 3-value observation
+  EXPECT_THROW(ReplayBuffer(3, 1, 3, bad), std::invalid_argument);
+}
+
 // ---------------------------------------------------------------- configs
 namespace {
 std::string write_tmp(const std::string& name, const std::string& text) {
@@ -336,6 +425,17 @@ TEST(Config, RefusesUnknownNestedKeyWrongTypeAndRange) {
   EXPECT_NE(error_of(kTinyRun, {"algo.net.mlp=7"}).find("list"), std::string::npos);
   EXPECT_NE(error_of(kTinyRun, {"algo.estimator=magic"}).find("not one of"), std::string::npos);
   EXPECT_EQ(error_of(kTinyRun, {"algo.alpha=2"}), "");
+  EXPECT_NE(error_of(kTinyRun, {"train.her_ratio=1.5"}).find("out of range"), std::string::npos);
+}
+
+TEST(Config, HindsightNeedsAGoalSpace) {
+  const auto path = write_tmp("tgrl_her.yaml", kTinyRun);
+  try {
+    build_run_from_file(path, {"train.her_ratio=0.8"}, "", nullptr);
+    ADD_FAILURE() << "tiger_door has no goal space; her_ratio must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("her_ratio"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Config, ParseErrorNamesFileAndLine) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "tgrl_envs/hand_pen.hpp"
 #include "tgrl_envs/registry.hpp"
@@ -154,6 +155,34 @@ TEST(HandPen, ADroppedPenTerminatesAndIsFlagged) {
   bool flagged = false;
   for (auto& [k, v] : env.episode_info()) flagged |= (k == "dropped" && v == 1.0);
   EXPECT_TRUE(flagged);
+}
+
+TEST(HandPen, PrivilegedGoalSpaceRecomputesTheEnvsReward) {
+  HandPenConfig cfg;
+  cfg.privileged = true;
+  cfg.max_steps = 6;
+  HandPen env(cfg);
+  const GoalSpace g = env.goal_space();
+  ASSERT_TRUE(g.valid());
+  ASSERT_EQ(g.goal_offsets.size(), 2u);  // the student part's goal and the privileged one
+  Observation o = env.reset(9);
+  const auto goal = env.goal_quat();
+  for (int64_t off : g.goal_offsets)
+    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(o.student[off + k], static_cast<float>(goal[k]));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+  for (int t = 0; t < 6; ++t) {
+    Vec a(20);
+    for (auto& x : a) x = u(rng);
+    StepResult r = env.step(a);
+    const auto q = env.pen_quat();
+    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(r.obs.student[g.achieved_offset + k], static_cast<float>(q[k]));
+    const float* obs = r.obs.student.data();
+    EXPECT_NEAR(g.reward(obs + g.achieved_offset, obs + g.goal_offsets[0]), r.reward, 1e-5);
+    // Relabelled to the achieved orientation, the distance is 0.
+    EXPECT_NEAR(g.reward(obs + g.achieved_offset, obs + g.achieved_offset), 0.0, 1e-6);
+  }
+  EXPECT_FALSE(shared_env().goal_space().valid());  // touch-only: no pen pose to relabel from
 }
 
 TEST(HandPen, GoalKnobBoundsTheInitialDistance) {

@@ -10,7 +10,17 @@
 namespace tgrl {
 
 ReplayBuffer::ReplayBuffer(int64_t obs_size, int64_t action_size, int64_t dist_size, ReplayConfig cfg)
-    : obs_size_(obs_size), action_size_(action_size), dist_size_(dist_size), cfg_(cfg) {}
+    : obs_size_(obs_size), action_size_(action_size), dist_size_(dist_size), cfg_(cfg) {
+  if (cfg_.her_ratio < 0 || cfg_.her_ratio > 1) throw std::invalid_argument("replay: her_ratio must be in [0, 1]");
+  if (cfg_.her_ratio > 0) {
+    const GoalSpace& g = cfg_.goals;
+    if (!g.valid()) throw std::invalid_argument("replay: her_ratio > 0 needs a goal space (goal and achieved goal in the observation)");
+    auto inside = [&](int64_t off) { return off >= 0 && off + g.size <= obs_size_; };
+    bool ok = inside(g.achieved_offset);
+    for (int64_t off : g.goal_offsets) ok = ok && inside(off);
+    if (!ok) throw std::invalid_argument("replay: the goal space lies outside the observation of " + std::to_string(obs_size_) + " values");
+  }
+}
 
 namespace {
 void check_finite(const Vec& v, const char* what) {
@@ -47,6 +57,19 @@ SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64&
   if (episodes_.empty()) throw std::logic_error("ReplayBuffer::sample on an empty buffer");
   std::vector<std::array<int64_t, 3>> seqs;
   std::vector<double> weights;
+  // Hindsight goals ("future"): drawn after the sequences, and only when on, so runs without HER
+  // consume the RNG exactly as before.
+  auto pack_relabelled = [&]() {
+    if (cfg_.her_ratio <= 0) return pack(seqs, gamma, weights);
+    std::vector<int64_t> goal_from(seqs.size(), -1);
+    std::bernoulli_distribution relabel(cfg_.her_ratio);
+    for (size_t i = 0; i < seqs.size(); ++i) {
+      if (!relabel(rng)) continue;
+      const int64_t L = episodes_[seqs[i][0]].length();
+      goal_from[i] = std::uniform_int_distribution<int64_t>(seqs[i][1] + 1, L)(rng);
+    }
+    return pack(seqs, gamma, weights, goal_from);
+  };
   seqs.reserve(batch);
   const double B = static_cast<double>(batch);
   if (cfg_.window <= 0 || cfg_.window_per_episode) {
@@ -60,7 +83,7 @@ SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64&
       seqs.push_back({e, start, n});
       weights.push_back(static_cast<double>(L) / (static_cast<double>(n) * B));
     }
-    return pack(seqs, gamma, weights);
+    return pack_relabelled();
   }
   // Windows start at a step drawn uniformly over all stored steps.
   std::vector<int64_t> cum(episodes_.size());
@@ -78,19 +101,40 @@ SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64&
   }
   const double mean_len = static_cast<double>(acc) / static_cast<double>(episodes_.size());
   weights.assign(seqs.size(), mean_len / static_cast<double>(total));
-  return pack(seqs, gamma, weights);
+  return pack_relabelled();
+}
+
+SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
+                                 const std::vector<double>& weights) const {
+  return pack(seqs, gamma, weights, std::vector<int64_t>(seqs.size(), -1));
 }
 
 SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs_in, double gamma,
-                                 const std::vector<double>& weights_in) const {
-  if (weights_in.size() != seqs_in.size()) throw std::invalid_argument("pack: one weight per sequence");
+                                 const std::vector<double>& weights_in,
+                                 const std::vector<int64_t>& goal_from_in) const {
+  if (weights_in.size() != seqs_in.size() || goal_from_in.size() != seqs_in.size())
+    throw std::invalid_argument("pack: one weight and one goal index per sequence");
   // Longest first, as PackedSequence requires; ties keep sampling order (stable, deterministic).
   std::vector<size_t> order(seqs_in.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return seqs_in[a][2] > seqs_in[b][2]; });
   std::vector<std::array<int64_t, 3>> seqs;
   std::vector<double> weights;
-  for (size_t i : order) seqs.push_back(seqs_in[i]), weights.push_back(weights_in[i]);
+  std::vector<int64_t> goal_from;
+  for (size_t i : order) {
+    seqs.push_back(seqs_in[i]), weights.push_back(weights_in[i]), goal_from.push_back(goal_from_in[i]);
+    if (goal_from.back() >= 0) {
+      if (!cfg_.goals.valid()) throw std::invalid_argument("pack: relabelling needs a goal space");
+      if (goal_from.back() > episodes_[seqs.back()[0]].length())
+        throw std::out_of_range("pack: goal index past the episode's end");
+    }
+  }
+  const GoalSpace& gs = cfg_.goals;
+  // The goal sequence b is relabelled to (the achieved goal at obs index goal_from[b]), or null.
+  auto new_goal = [&](size_t b) -> const float* {
+    if (goal_from[b] < 0) return nullptr;
+    return episodes_[seqs[b][0]].obs.data() + goal_from[b] * obs_size_ + gs.achieved_offset;
+  };
   SequenceBatch out;
   out.num_sequences = static_cast<int64_t>(seqs.size());
   const int64_t T = seqs.empty() ? 0 : seqs.front()[2] + 1;  // positions per sequence: n + 1
@@ -113,6 +157,8 @@ SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs
     for (int64_t k = 0; k <= n; ++k) {
       const int64_t p = offset[k] + static_cast<int64_t>(b), t = start + k;
       std::copy_n(ep.obs.begin() + t * obs_size_, obs_size_, out.obs.begin() + p * obs_size_);
+      if (const float* g = new_goal(b))
+        for (int64_t off : gs.goal_offsets) std::copy_n(g, gs.size, out.obs.begin() + p * obs_size_ + off);
       std::copy_n(ep.teacher.begin() + t * dist_size_, dist_size_, out.teacher.begin() + p * dist_size_);
       if (t > 0) {
         out.has_prev[p] = 1.f;
@@ -131,7 +177,13 @@ SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs
       out.cur.push_back(offset[k] + static_cast<int64_t>(b));
       out.next.push_back(offset[k + 1] + static_cast<int64_t>(b));
       for (int64_t j = 0; j < action_size_; ++j) out.action.push_back(ep.actions[t * action_size_ + j]);
-      out.reward.push_back(ep.rewards[t]);
+      double r = ep.rewards[t];
+      if (const float* g = new_goal(b)) {
+        const float* next = ep.obs.data() + (t + 1) * obs_size_;
+        const float* ach = next + gs.achieved_offset;
+        r += gs.reward(ach, g) - gs.reward(ach, next + gs.goal_offsets.front());
+      }
+      out.reward.push_back(static_cast<float>(r));
       out.done.push_back((ep.terminated && t == ep.length() - 1) ? 1.f : 0.f);
       out.gamma_t.push_back(static_cast<float>(std::pow(gamma, static_cast<double>(t))));
       out.weight.push_back(static_cast<float>(weights[b]));

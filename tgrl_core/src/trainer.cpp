@@ -38,6 +38,7 @@ TrainConfig TrainConfig::from(ConfigReader r) {
   c.replay.capacity_steps = r.get_int("buffer_steps", c.replay.capacity_steps, 1, int64_t(1) << 40);
   c.replay.window = r.get_int("window", c.replay.window, 0, 1 << 20);
   c.replay.window_per_episode = r.get_enum("window_sampling", "steps", {"steps", "episodes"}) == "episodes";
+  c.replay.her_ratio = r.get_double("her_ratio", c.replay.her_ratio, 0.0, 1.0);
   r.finish();
   return c;
 }
@@ -49,6 +50,18 @@ double now_s() {
 int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
 constexpr uint64_t kEvalSeedBase = 1000000007ULL;   // the same evaluation episodes for every run
 constexpr uint64_t kFinalSeedBase = 2000000011ULL;
+
+// The replay settings with the env's goal space filled in when hindsight relabelling is on.
+ReplayConfig with_goals(ReplayConfig rc, const Env& env) {
+  if (rc.her_ratio > 0) {
+    rc.goals = env.goal_space();
+    if (!rc.goals.valid())
+      throw std::invalid_argument("train.her_ratio: env '" + env.name() +
+                                  "' has no goal space in its learner observation (hindsight relabelling needs the goal "
+                                  "and the achieved goal there, e.g. hand_pen with env.observe: privileged)");
+  }
+  return rc;
+}
 }  // namespace
 
 Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, bool deterministic,
@@ -126,10 +139,14 @@ Trainer::Trainer(TrainConfig cfg, std::unique_ptr<Env> env, std::unique_ptr<Env>
     : cfg_(cfg), env_(std::move(env)), eval_env_(std::move(eval_env)), teacher_(std::move(teacher)),
       algo_(std::move(algo)),
       buffer_(env_->student_obs_spec().size(), env_->action_spec().stored_size(), env_->action_spec().dist_size(),
-              cfg.replay),
+              with_goals(cfg.replay, *env_)),
       out_dir_(std::move(out_dir)), rng_(seed), start_time_(now_s()) {
   if (algo_->needs_teacher() && !teacher_)
     throw std::invalid_argument("algorithm '" + algo_->name() + "' needs a teacher");
+  if (cfg_.replay.her_ratio > 0 && algo_->needs_teacher())
+    throw std::invalid_argument("train.her_ratio: algorithm '" + algo_->name() +
+                                "' learns from teacher labels, which belong to the stored goal; hindsight relabelling "
+                                "is for teacher-free algorithms (rl)");
   actor_main_ = algo_->make_actor(PolicyId::Main);
   if (algo_->collects_with_aux()) actor_aux_ = algo_->make_actor(PolicyId::Aux);
   log = [](const std::string& s) { std::cout << s << std::endl; };

@@ -212,6 +212,21 @@ std::vector<std::pair<std::string, double>> HandPen::episode_info() const {
   return {{"dropped", dropped_ ? 1.0 : 0.0}, {"final_distance", final_distance_}};
 }
 
+GoalSpace HandPen::goal_space() const {
+  GoalSpace g;
+  if (!cfg_.privileged) return g;
+  const int64_t s = student_size_;
+  g.size = 4;
+  g.achieved_offset = s + 3;  // after the pen position (see observe())
+  if (cfg_.student_goal) g.goal_offsets.push_back(s - 4);
+  g.goal_offsets.push_back(s + kPrivilegedSize - 4);
+  g.reward = [axis = pen_axis_](const float* achieved, const float* goal) {
+    return -axis_distance({achieved[0], achieved[1], achieved[2], achieved[3]}, {goal[0], goal[1], goal[2], goal[3]},
+                          axis);
+  };
+  return g;
+}
+
 Vec HandPen::student_obs() const {
   Vec o;
   o.reserve(student_size_);

@@ -24,6 +24,9 @@ class Env {
   virtual StepResult step(const Vec& action) = 0;
   /// Task-specific facts about the episode so far (e.g. "pressed_button"), averaged by evaluation.
   virtual std::vector<std::pair<std::string, double>> episode_info() const { return {}; }
+  /// Goal-conditioned tasks whose student observation holds the goal and the achieved goal
+  /// (for hindsight relabelling); an invalid (empty) GoalSpace otherwise.
+  virtual GoalSpace goal_space() const { return {}; }
 };
 
 }  // namespace tgrl

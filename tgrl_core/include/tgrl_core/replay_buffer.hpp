@@ -64,6 +64,11 @@ struct ReplayConfig {
   /// so short episodes weigh as much as long ones, as whole-episode sampling does; false draws the
   /// start uniformly over all stored steps.
   bool window_per_episode = false;
+  /// Hindsight relabelling (HER, "future" strategy): each sampled sequence, with this probability,
+  /// has its goal replaced in every position by the goal achieved at a uniformly drawn later step
+  /// of the same episode, and its rewards recomputed (see GoalSpace). 0: off (no extra RNG draws).
+  double her_ratio = 0.0;
+  GoalSpace goals;  // required (valid()) when her_ratio > 0
 };
 
 class ReplayBuffer {
@@ -80,6 +85,10 @@ class ReplayBuffer {
   /// estimator weight of every step of sequence i.
   SequenceBatch pack(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
                      const std::vector<double>& weights) const;
+  /// The same, with sequence i relabelled to the goal achieved at observation index `goal_from[i]`
+  /// of its episode (-1: keep the stored goal).
+  SequenceBatch pack(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
+                     const std::vector<double>& weights, const std::vector<int64_t>& goal_from) const;
 
   void save(std::ostream& os) const;
   void load(std::istream& is);

@@ -1,6 +1,7 @@
 // Plain value types shared by environments, teachers and algorithms. No ROS, no torch.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,6 +59,19 @@ struct StepResult {
   bool terminated = false;  // a terminal state: no bootstrapping
   bool truncated = false;   // time limit: bootstrapping from obs
   bool success = false;
+};
+
+/// A goal-conditioned task's goal inside the learner's observation, for hindsight relabelling
+/// (HER, `train.her_ratio`): where the goal's copies and the achieved goal sit (same size), and the
+/// goal-dependent part of the step reward. A relabelled transition's reward is
+/// r - reward(achieved', goal) + reward(achieved', new_goal), achieved' from the next observation,
+/// so goal-independent terms (e.g. a drop penalty) are kept.
+struct GoalSpace {
+  std::vector<int64_t> goal_offsets;  // each copy of the goal in the observation
+  int64_t achieved_offset = -1;       // the achieved goal (the state the goal is compared with)
+  int64_t size = 0;                   // floats per goal
+  std::function<double(const float* achieved, const float* goal)> reward;
+  bool valid() const { return size > 0 && achieved_offset >= 0 && !goal_offsets.empty() && reward; }
 };
 
 /// Thrown for invalid actions, observations or messages (size, NaN, range).

@@ -80,6 +80,10 @@ class HandPen : public Env {
   /// std::logic_error before reset() or after the episode ended.
   StepResult step(const Vec& action) override;
   std::vector<std::pair<std::string, double>> episode_info() const override;
+  /// With `observe: privileged`: the goal quaternion (at the end, and in the student part when
+  /// `student_goal`), the pen quaternion as the achieved goal, reward -axis_distance. The student
+  /// observation holds no pen pose, so it has no goal space (invalid).
+  GoalSpace goal_space() const override;
 
   /// The distance the reward uses (see the header comment), for quaternions wxyz of the pen body;
   /// `axis` is the pen's symmetry axis in its body frame.
