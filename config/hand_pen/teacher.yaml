@@ -34,3 +34,4 @@ train:
   checkpoint_every: 10
   checkpoint_buffer: false
   buffer_steps: 1000000
+  her_ratio: 0.0         # hindsight relabelling (HER) off: 0.8 measured worse with this dense reward (README)
