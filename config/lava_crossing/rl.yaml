@@ -23,7 +23,7 @@ algo:
     action_embed: 16
     mlp: [128, 128]
 train:
-  env_steps: 200000    # ~1.5 h here; not measured to convergence: TGRL seed 0 was still 0% at 21.6k steps (600 s, shared 2-core box; teacher agreement 0.58 and rising)
+  env_steps: 200000    # ~2 h here (shared 2-core box); TGRL seed 0: 0.97 at 200k (0 until ~31k, 1.00 on 20-episode evals from ~103k)
   episodes_per_iter: 5
   updates_per_iter: 200  # paper: 500 (CPU budget, as config/tiger_door)
   window: 15             # windows of <= 15 steps (zero initial state); 0: whole episodes
