@@ -2,7 +2,7 @@ description: >
   Table 1 and the main figure at this project's CPU budget: the shipped configs (20k env steps on
   Tiger Door, 200k on Lava Crossing, 60k on Memory; 200 updates per 5 episodes), 3 seeds, a
   4-value COSIL D_bar sweep, lambda_init {1, 9, 99} on Lava Crossing. On the 2-core CI machine
-  this is days of CPU (a Tiger Door run takes 2-16 min, a Lava Crossing run ~1.5 h); use
+  this is days of CPU (a Tiger Door run takes 2-16 min, a Lava Crossing run ~2 h at the full 200k budget); use
   --filter to run a part, and run it again to continue (finished runs are kept).
 seeds: [0, 1, 2]
 envs: [tiger_door, lava_crossing, memory]
