@@ -22,7 +22,7 @@ algo:
     action_embed: 16
     mlp: [128, 128]
 train:
-  env_steps: 60000     # ~1 h here; TGRL seed 0 reaches the ~50% imitation plateau by 6k steps (250 s), not measured beyond 10k
+  env_steps: 60000     # seed 0 at 60k: TGRL 0.71 (8,906 s here, 2-3 jobs sharing the 2 cores), TSL 0.54 (2,126 s); README
   episodes_per_iter: 5
   updates_per_iter: 200  # paper: 500 (CPU budget, as config/tiger_door)
   window: 25             # windows of <= 25 steps (zero initial state); 0: whole episodes
