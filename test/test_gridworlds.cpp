@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -497,6 +498,72 @@ TEST(LavaCrossingOracle, SuboptimalSuccessRate) {
   }
 }
 
+TEST(LavaCrossingOracle, SlipLabelsAreTheOracleMixedWithTheLavaStep) {
+  // Along oracle episodes the slip teacher's label is the oracle's one-hot with mass `slip` moved
+  // to the first step toward the nearest lava, whenever that is a different action.
+  LavaCrossing env(lava_vector());
+  LavaCrossingOracle oracle;
+  LavaCrossingOracleConfig sc;
+  sc.slip = 0.25;
+  LavaCrossingOracle slipping(sc);
+  int mixed = 0, labels = 0;
+  for (uint64_t s = 0; s < 40; ++s) {
+    auto obs = env.reset(s);
+    oracle.reset(s);
+    slipping.reset(s);
+    tgrl::StepResult r;
+    do {
+      const auto o = oracle.act(obs.teacher).probs, d = slipping.act(obs.teacher).probs;
+      ASSERT_EQ(d.size(), 3u);
+      EXPECT_NEAR(d[0] + d[1] + d[2], 1.0f, 1e-6f);
+      const int a = argmax(o);
+      ASSERT_EQ(argmax(d), a) << "the slip never changes the most likely action";
+      if (d[a] != 1.0f) {
+        EXPECT_FLOAT_EQ(d[a], 0.75f);
+        EXPECT_EQ(std::count(d.begin(), d.end(), 0.25f), 1);
+        ++mixed;
+      }
+      ++labels;
+      r = env.step({static_cast<float>(a)});
+      obs = r.obs;
+    } while (!r.terminated && !r.truncated);
+    EXPECT_TRUE(r.success);
+  }
+  EXPECT_GT(mixed, labels / 10) << "most paths pass lava: many labels are mixed";
+  EXPECT_LT(mixed, labels);
+}
+
+TEST(LavaCrossingOracle, SlipTeacherSampledFailsInLava) {
+  // Acted out by sampling its labels, the slip teacher's success falls with slip (0.04 and 0.12 are
+  // the configs' 80% and 40% teachers: tgrl_teacher_eval measures 0.81 and 0.40 over 4000
+  // episodes); every failure is a step into lava, none the time limit.
+  auto success = [](double slip) {
+    auto env = env_from("{name: lava_crossing, obs: vector}");
+    auto teacher = teacher_from(*env, "{name: oracle, slip: " + std::to_string(slip) + "}");
+    std::mt19937_64 rng(11);
+    int successes = 0;
+    const int n = 1000;
+    for (int ep = 0; ep < n; ++ep) {
+      auto obs = env->reset(9000 + static_cast<uint64_t>(ep));
+      teacher->reset(9000 + static_cast<uint64_t>(ep));
+      tgrl::StepResult r;
+      do {
+        const auto d = teacher->act(obs.teacher).probs;
+        r = env->step({static_cast<float>(std::discrete_distribution<int>(d.begin(), d.end())(rng))});
+        obs = r.obs;
+      } while (!r.terminated && !r.truncated);
+      EXPECT_FALSE(r.truncated);
+      successes += r.success;
+    }
+    return static_cast<double>(successes) / n;
+  };
+  EXPECT_EQ(success(0.0), 1.0);
+  const double s80 = success(0.04), s40 = success(0.12);
+  EXPECT_NEAR(s80, 0.8, 0.06);
+  EXPECT_NEAR(s40, 0.4, 0.06);
+  EXPECT_GT(s80, s40);
+}
+
 TEST(LavaCrossingConfig, ReadThroughMakeEnvAndRefusesBadKeys) {
   auto env = env_from("{name: lava_crossing, obs: vector, rivers: 4, max_steps: 50, noise: 0.0}");
   auto* lava = dynamic_cast<LavaCrossing*>(env.get());
@@ -510,6 +577,9 @@ TEST(LavaCrossingConfig, ReadThroughMakeEnvAndRefusesBadKeys) {
   EXPECT_THROW(env_from("{name: lava_crossing, colour: 1}"), tgrl::ConfigError);
   EXPECT_THROW(teacher_from(*env, "{name: oracle, success_rate: 1.5}"), tgrl::ConfigError);
   EXPECT_THROW(teacher_from(*env, "{name: oracle, sucess_rate: 0.5}"), tgrl::ConfigError);
+  EXPECT_THROW(teacher_from(*env, "{name: oracle, slip: 1.0}"), tgrl::ConfigError);
+  EXPECT_THROW(teacher_from(*env, "{name: oracle, slip: fast}"), tgrl::ConfigError);
+  EXPECT_THROW(LavaCrossingOracle(LavaCrossingOracleConfig{1.0, -0.1}), std::invalid_argument);
   EXPECT_NE(teacher_from(*env, "{name: oracle}"), nullptr);
   EXPECT_EQ(teacher_from(*env, "{name: none}"), nullptr);
 }

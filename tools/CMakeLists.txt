@@ -22,3 +22,7 @@ target_link_libraries(tgrl_bench_mujoco tgrl_envs CLI11::CLI11)
 # hand_pen env control steps/s vs raw mj_step x substeps on the same model (ratio printed last)
 add_executable(tgrl_bench_env tgrl_bench_env.cpp)
 target_link_libraries(tgrl_bench_env tgrl_envs CLI11::CLI11)
+
+# A run config's teacher acting on its own (sub-optimal teacher knobs are measured with it).
+add_executable(tgrl_teacher_eval tgrl_teacher_eval.cpp)
+target_link_libraries(tgrl_teacher_eval tgrl_envs CLI11::CLI11)

@@ -16,5 +16,6 @@ methods:
   advisor:
   pbrs:
   cosil: {sweep: {key: algo.target_divergence, values: [0.3, 1.0, 3.0, 10.0]}}
-table1: {envs: [tiger_door, lava_crossing], teachers: [1.0, 0.8, 0.4]}
+table1: {envs: [tiger_door, lava_crossing], teachers: [1.0, 0.8, 0.4],
+         slip: {lava_crossing: {0.8: 0.04, 0.4: 0.12}}}  # teacher.slip giving 0.81 / 0.40 (tgrl_teacher_eval, 4000 episodes)
 lambda_init: {env: lava_crossing, values: [1, 9, 99]}

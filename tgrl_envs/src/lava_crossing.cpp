@@ -37,6 +37,7 @@ LavaCrossingConfig LavaCrossingConfig::from(ConfigReader& r) {
 LavaCrossingOracleConfig LavaCrossingOracleConfig::from(ConfigReader& r) {
   LavaCrossingOracleConfig c;
   c.success_rate = r.get_double("success_rate", c.success_rate, 0.0, 1.0);
+  c.slip = r.get_double("slip", c.slip, 0.0, 0.99);
   return c;
 }
 
@@ -201,6 +202,8 @@ void LavaCrossing::render_view_rgb(std::vector<uint8_t>& rgb, int& width, int& h
 LavaCrossingOracle::LavaCrossingOracle(LavaCrossingOracleConfig cfg) : cfg_(cfg) {
   if (!(cfg_.success_rate >= 0.0 && cfg_.success_rate <= 1.0))
     throw std::invalid_argument("lava_crossing oracle: success_rate must be in [0, 1]");
+  if (!(cfg_.slip >= 0.0 && cfg_.slip < 1.0))
+    throw std::invalid_argument("lava_crossing oracle: slip must be in [0, 1)");
 }
 
 void LavaCrossingOracle::reset(uint64_t seed) {
@@ -245,13 +248,19 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
   ActionDist out;
   out.probs.assign(LavaCrossing::kNumActions, 0.0f);
   const bool terminal = map_[(p.y - 1) * N + (p.x - 1)] || (p.x == LavaCrossing::kGoalX && p.y == LavaCrossing::kGoalY);
-  int a = -1;
+  int a = -1, slip_a = -1;
   if (!terminal) {
     if (to_lava_) a = to_lava_paths_.best_action(p);
-    if (a < 0) a = to_goal_.best_action(p);  // no lava reachable (no rivers): the goal after all
+    if (a < 0) {
+      a = to_goal_.best_action(p);  // no lava reachable (no rivers): the goal after all
+      if (cfg_.slip > 0.0) slip_a = to_lava_paths_.best_action(p);
+    }
   }
   if (a < 0) {  // terminal (or, impossible for generated maps, no path): nothing to teach
     std::fill(out.probs.begin(), out.probs.end(), 1.0f / LavaCrossing::kNumActions);
+  } else if (slip_a >= 0 && slip_a != a) {
+    out.probs[a] = static_cast<float>(1.0 - cfg_.slip);
+    out.probs[slip_a] = static_cast<float>(cfg_.slip);
   } else {
     out.probs[a] = 1.0f;
   }

@@ -122,6 +122,12 @@ struct LavaCrossingOracleConfig {
   /// `success_rate`: probability, drawn once per episode, that the teacher leads to the goal;
   /// otherwise it walks into lava. In [0, 1].
   double success_rate = 1.0;
+  /// `slip`: a second sub-optimal construction, per step instead of per episode. The label puts
+  /// mass `slip` on the first action toward the nearest lava and 1 - slip on the goal action
+  /// (the same action: 1). Acted out by sampling, it fails by stepping into lava now and then;
+  /// its argmax stays the oracle's. In [0, 1); 0 (default): off. Combines with success_rate (an
+  /// episode committed to lava ignores it).
+  double slip = 0.0;
   static LavaCrossingOracleConfig from(ConfigReader& r);
 };
 
@@ -130,7 +136,9 @@ struct LavaCrossingOracleConfig {
 /// Sub-optimal version: at reset, with probability 1 - success_rate, it commits for the episode
 /// to the nearest lava instead: the shortest path (same tie rule) to entering any lava cell. That
 /// episode always fails (with at least one river there is always reachable lava; with none it
-/// falls back to the goal). At a terminal pose (goal or lava) it returns the uniform distribution.
+/// falls back to the goal). With `slip` > 0 each label is the mixture described there (no
+/// randomness: a sampled teacher's success comes from sampling it, `tgrl_teacher_eval`).
+/// At a terminal pose (goal or lava) it returns the uniform distribution.
 class LavaCrossingOracle : public Teacher {
  public:
   explicit LavaCrossingOracle(LavaCrossingOracleConfig cfg = {});

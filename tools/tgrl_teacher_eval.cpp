@@ -1,0 +1,70 @@
+// Success rate of a configured teacher acting on its own: the `env:` and `teacher:` sections of a
+// run config (the other sections are ignored), the teacher's action sampled from its distribution
+// (discrete) or its mean (Box), episodes seeded like the trainer's so the numbers are reproducible.
+// Used to measure what a sub-optimal teacher knob (e.g. lava_crossing `teacher.slip`) gives.
+//   tgrl_teacher_eval --config config/lava_crossing/tsl.yaml [--episodes 1000] [--argmax] teacher.slip=0.2
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "tgrl_core/config.hpp"
+#include "tgrl_core/trainer.hpp"
+#include "tgrl_envs/registry.hpp"
+
+using namespace tgrl;
+
+int main(int argc, char** argv) {
+  CLI::App app{"success rate of a run config's teacher acting on its own"};
+  std::string config;
+  int64_t episodes = 1000;
+  uint64_t seed_base = 7'000'000;
+  bool use_argmax = false;
+  std::vector<std::string> overrides;
+  app.add_option("--config", config, "YAML run configuration (its env: and teacher: sections)")->required();
+  app.add_option("--episodes", episodes, "episodes")->check(CLI::PositiveNumber);
+  app.add_option("--seed-base", seed_base, "episode i uses seed seed_base + i");
+  app.add_flag("--argmax", use_argmax, "discrete: act with the most likely action instead of sampling");
+  app.add_option("overrides", overrides, "key=value overrides, e.g. teacher.slip=0.2");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    YAML::Node root = load_yaml_file(config);
+    for (const auto& o : overrides) apply_override(root, o);
+    ConfigReader top(root, config);
+    auto env = envs::make_env(top.child("env"));
+    auto teacher = envs::make_teacher(*env, top.child("teacher"));
+    if (!teacher) throw std::invalid_argument(config + ": teacher.name is 'none': nothing to evaluate");
+    const bool discrete = env->action_spec().discrete();
+    std::mt19937_64 rng(seed_base);
+    int64_t successes = 0, steps = 0;
+    double ret = 0;
+    for (int64_t i = 0; i < episodes; ++i) {
+      const uint64_t seed = seed_base + static_cast<uint64_t>(i);
+      Observation o = env->reset(seed);
+      teacher->reset(teacher_seed(seed));
+      StepResult r;
+      do {
+        const ActionDist d = teacher->act(o.teacher);
+        Vec a;
+        if (discrete) {
+          const int64_t k = use_argmax ? std::max_element(d.probs.begin(), d.probs.end()) - d.probs.begin()
+                                       : std::discrete_distribution<int64_t>(d.probs.begin(), d.probs.end())(rng);
+          a = {static_cast<float>(k)};
+        } else {
+          a = d.mean;
+        }
+        r = env->step(a);
+        o = r.obs;
+        ret += r.reward;
+        ++steps;
+      } while (!r.terminated && !r.truncated);
+      successes += r.success;
+    }
+    std::printf("episodes %lld  success %.4f  mean_return %.2f  mean_length %.2f\n", static_cast<long long>(episodes),
+                static_cast<double>(successes) / episodes, ret / episodes, static_cast<double>(steps) / episodes);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tgrl_teacher_eval: %s\n", e.what());
+    return 1;
+  }
+}
