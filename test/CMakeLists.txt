@@ -46,3 +46,11 @@ add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_r
 # its tables and plots; fails unless every run finished.
 add_test(NAME reproduce_ci COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reproduce ci
   --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_ci --clean --jobs 2 --bin $<TARGET_FILE:tgrl_train> --require-all)
+
+# tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
+# value is refused with the key named.
+add_test(NAME teacher_eval_tool COMMAND bash -c
+  "set -e; t=$<TARGET_FILE:tgrl_teacher_eval>; c=${PROJECT_SOURCE_DIR}/config/lava_crossing/tsl.yaml; \
+   $t --config $c --episodes 200 | grep -q 'success 1.0000'; \
+   $t --config $c --episodes 200 teacher.slip=0.12 | grep -q 'success 0\\.[2-5]'; \
+   ! $t --config $c teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt")
