@@ -564,6 +564,55 @@ TEST(LavaCrossingOracle, SlipTeacherSampledFailsInLava) {
   EXPECT_GT(s80, s40);
 }
 
+TEST(LavaCrossingOracle, MistakesAreFixedPerStateAndCopyable) {
+  // Every non-lava pose of 20 maps: with `mistakes` m the label is a one-hot that differs from the
+  // oracle's in at most (and, lava steps differing from goal steps in most states, close to) a
+  // fraction m of the states, and the same state always gets the same label.
+  LavaCrossing env(lava_vector());
+  LavaCrossingOracle oracle;
+  LavaCrossingOracleConfig mc;
+  mc.mistakes = 0.2;
+  LavaCrossingOracle wrong(mc), again(mc);
+  int states = 0, differ = 0;
+  for (uint64_t s = 0; s < 20; ++s) {
+    const Vec base = env.reset(s).teacher;
+    for (int y = 1; y <= LavaCrossing::kInterior; ++y)
+      for (int x = 1; x <= LavaCrossing::kInterior; ++x)
+        for (int dir = 0; dir < 4; ++dir) {
+          if (env.is_lava(x, y) || (x == LavaCrossing::kGoalX && y == LavaCrossing::kGoalY)) continue;
+          Vec t = base;
+          std::fill(t.begin(), t.begin() + LavaCrossing::kTeacherLava, 0.0f);
+          t[LavaCrossing::kTeacherX + x - 1] = t[LavaCrossing::kTeacherY + y - 1] = 1.0f;
+          t[LavaCrossing::kTeacherDir + dir] = 1.0f;
+          const auto o = oracle.act(t).probs;
+          if (std::count(o.begin(), o.end(), 1.0f) != 1) continue;  // a pocket cut off from the goal
+          const auto d = wrong.act(t).probs;
+          ASSERT_EQ(std::count(d.begin(), d.end(), 1.0f), 1);
+          ASSERT_EQ(again.act(t).probs, d) << "the same state, the same label";
+          differ += argmax(d) != argmax(o);
+          ++states;
+        }
+  }
+  const double f = static_cast<double>(differ) / states;
+  EXPECT_LE(f, 0.2 + 0.02) << states << " states";
+  EXPECT_GE(f, 0.1);
+}
+
+TEST(LavaCrossingOracle, MistakesRolledOutFailSometimes) {
+  // The configs' 80% and 40% teachers (tgrl_teacher_eval --argmax over 4000 episodes: 0.79 / 0.39;
+  // the failures mostly loops to the time limit, some lava).
+  auto success = [](double m) {
+    auto env = env_from("{name: lava_crossing, obs: vector}");
+    auto teacher = teacher_from(*env, "{name: oracle, mistakes: " + std::to_string(m) + "}");
+    int successes = 0;
+    const int n = 1000;
+    for (int ep = 0; ep < n; ++ep) successes += run_teacher(*env, *teacher, 9000 + static_cast<uint64_t>(ep)).last.success;
+    return static_cast<double>(successes) / n;
+  };
+  EXPECT_NEAR(success(0.01), 0.8, 0.06);
+  EXPECT_NEAR(success(0.038), 0.4, 0.06);
+}
+
 TEST(LavaCrossingConfig, ReadThroughMakeEnvAndRefusesBadKeys) {
   auto env = env_from("{name: lava_crossing, obs: vector, rivers: 4, max_steps: 50, noise: 0.0}");
   auto* lava = dynamic_cast<LavaCrossing*>(env.get());
@@ -579,7 +628,9 @@ TEST(LavaCrossingConfig, ReadThroughMakeEnvAndRefusesBadKeys) {
   EXPECT_THROW(teacher_from(*env, "{name: oracle, sucess_rate: 0.5}"), tgrl::ConfigError);
   EXPECT_THROW(teacher_from(*env, "{name: oracle, slip: 1.0}"), tgrl::ConfigError);
   EXPECT_THROW(teacher_from(*env, "{name: oracle, slip: fast}"), tgrl::ConfigError);
-  EXPECT_THROW(LavaCrossingOracle(LavaCrossingOracleConfig{1.0, -0.1}), std::invalid_argument);
+  EXPECT_THROW(teacher_from(*env, "{name: oracle, mistakes: 1}"), tgrl::ConfigError);
+  EXPECT_THROW(LavaCrossingOracle(LavaCrossingOracleConfig{1.0, -0.1, 0.0}), std::invalid_argument);
+  EXPECT_THROW(LavaCrossingOracle(LavaCrossingOracleConfig{1.0, 0.0, 1.0}), std::invalid_argument);
   EXPECT_NE(teacher_from(*env, "{name: oracle}"), nullptr);
   EXPECT_EQ(teacher_from(*env, "{name: none}"), nullptr);
 }

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     if (!teacher) throw std::invalid_argument(config + ": teacher.name is 'none': nothing to evaluate");
     const bool discrete = env->action_spec().discrete();
     std::mt19937_64 rng(seed_base);
-    int64_t successes = 0, steps = 0;
+    int64_t successes = 0, steps = 0, timeouts = 0;
     double ret = 0;
     for (int64_t i = 0; i < episodes; ++i) {
       const uint64_t seed = seed_base + static_cast<uint64_t>(i);
@@ -59,9 +59,12 @@ int main(int argc, char** argv) {
         ++steps;
       } while (!r.terminated && !r.truncated);
       successes += r.success;
+      timeouts += !r.success && r.truncated;
     }
-    std::printf("episodes %lld  success %.4f  mean_return %.2f  mean_length %.2f\n", static_cast<long long>(episodes),
-                static_cast<double>(successes) / episodes, ret / episodes, static_cast<double>(steps) / episodes);
+    std::printf("episodes %lld  success %.4f  failed_terminal %.4f  failed_time_limit %.4f  mean_return %.2f  mean_length %.2f\n",
+                static_cast<long long>(episodes), static_cast<double>(successes) / episodes,
+                static_cast<double>(episodes - successes - timeouts) / episodes,
+                static_cast<double>(timeouts) / episodes, ret / episodes, static_cast<double>(steps) / episodes);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tgrl_teacher_eval: %s\n", e.what());

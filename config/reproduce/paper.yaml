@@ -15,6 +15,13 @@ methods:
   advisor:
   pbrs:
   cosil: {sweep: {key: algo.target_divergence, values: [0.1, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0]}}
-table1: {envs: [tiger_door, lava_crossing], teachers: [1.0, 0.8, 0.4],
-         slip: {lava_crossing: {0.8: 0.04, 0.4: 0.12}}}  # teacher.slip giving 0.81 / 0.40 (tgrl_teacher_eval, 4000 episodes)
+# Sub-optimal teachers: teacher.success_rate (commit to failing at reset), and two other Lava
+# constructions calibrated to the same rates with tgrl_teacher_eval (4000 episodes): per-step
+# slips toward lava (sampled: 0.81 / 0.40) and fixed per-state mistakes (argmax: 0.79 / 0.39).
+table1:
+  envs: [tiger_door, lava_crossing]
+  teachers: [1.0, 0.8, 0.4]
+  constructions:
+    slip: {lava_crossing: {0.8: 0.04, 0.4: 0.12}}
+    mistakes: {lava_crossing: {0.8: 0.01, 0.4: 0.038}}
 lambda_init: {env: lava_crossing, values: [1, 9, 99]}

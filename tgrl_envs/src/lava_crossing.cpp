@@ -15,6 +15,14 @@ constexpr char kOracle[] = "lava_crossing oracle";
 constexpr grid::Rgb kColours[LavaCrossing::kCellTypes] = {grid::kWallColour, grid::kLavaColour, grid::kGoalColour,
                                                           grid::kFloorColour};
 
+// splitmix64's finaliser: a well-mixed 64-bit hash of a 64-bit value.
+uint64_t mix64(uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 // Uniform integer in [0, n), n >= 1, from raw generator bits.
 int uniform_int(std::mt19937_64& rng, int n) {
   return std::min(n - 1, static_cast<int>(uniform01(rng) * n));
@@ -38,6 +46,7 @@ LavaCrossingOracleConfig LavaCrossingOracleConfig::from(ConfigReader& r) {
   LavaCrossingOracleConfig c;
   c.success_rate = r.get_double("success_rate", c.success_rate, 0.0, 1.0);
   c.slip = r.get_double("slip", c.slip, 0.0, 0.99);
+  c.mistakes = r.get_double("mistakes", c.mistakes, 0.0, 0.99);
   return c;
 }
 
@@ -204,6 +213,8 @@ LavaCrossingOracle::LavaCrossingOracle(LavaCrossingOracleConfig cfg) : cfg_(cfg)
     throw std::invalid_argument("lava_crossing oracle: success_rate must be in [0, 1]");
   if (!(cfg_.slip >= 0.0 && cfg_.slip < 1.0))
     throw std::invalid_argument("lava_crossing oracle: slip must be in [0, 1)");
+  if (!(cfg_.mistakes >= 0.0 && cfg_.mistakes < 1.0))
+    throw std::invalid_argument("lava_crossing oracle: mistakes must be in [0, 1)");
 }
 
 void LavaCrossingOracle::reset(uint64_t seed) {
@@ -233,6 +244,8 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
 
   if (map != map_ || to_goal_.cells().empty()) {  // a new map: rebuild both path tables
     map_ = map;
+    map_hash_ = 0x243f6a8885a308d3ULL;  // the mistakes' state hash starts from the map's
+    for (uint8_t f : map_) map_hash_ = mix64(map_hash_ ^ f);
     std::vector<grid::Cell> goal(static_cast<size_t>(S) * S, grid::Cell::kBlocked), lava = goal;
     for (int y = 1; y <= N; ++y)
       for (int x = 1; x <= N; ++x) {
@@ -254,6 +267,11 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
     if (a < 0) {
       a = to_goal_.best_action(p);  // no lava reachable (no rivers): the goal after all
       if (cfg_.slip > 0.0) slip_a = to_lava_paths_.best_action(p);
+      if (cfg_.mistakes > 0.0) {
+        const uint64_t h = mix64(map_hash_ ^ static_cast<uint64_t>((p.y * S + p.x) * 4 + p.dir));
+        const int wrong = to_lava_paths_.best_action(p);
+        if (static_cast<double>(h >> 11) * 0x1.0p-53 < cfg_.mistakes && wrong >= 0) a = wrong, slip_a = -1;
+      }
     }
   }
   if (a < 0) {  // terminal (or, impossible for generated maps, no path): nothing to teach
