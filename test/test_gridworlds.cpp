@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -564,16 +565,20 @@ TEST(LavaCrossingOracle, SlipTeacherSampledFailsInLava) {
   EXPECT_GT(s80, s40);
 }
 
-TEST(LavaCrossingOracle, MistakesAreFixedPerStateAndCopyable) {
-  // Every non-lava pose of 20 maps: with `mistakes` m the label is a one-hot that differs from the
-  // oracle's in at most (and, lava steps differing from goal steps in most states, close to) a
-  // fraction m of the states, and the same state always gets the same label.
+TEST(LavaCrossingOracle, MistakesFollowTheStudentsView) {
+  // Every pose of 20 maps from which the oracle reaches the goal, grouped by the student's
+  // egocentric view: with `mistakes` the label is a one-hot, and in each group either every label
+  // is the oracle's or every label is the same fixed action (what the student sees decides).
   LavaCrossing env(lava_vector());
   LavaCrossingOracle oracle;
   LavaCrossingOracleConfig mc;
   mc.mistakes = 0.2;
-  LavaCrossingOracle wrong(mc), again(mc);
-  int states = 0, differ = 0;
+  LavaCrossingOracle wrong(mc);
+  struct Group {
+    bool all_oracle = true;
+    std::set<int> labels;
+  };
+  std::map<Vec, Group> groups;
   for (uint64_t s = 0; s < 20; ++s) {
     const Vec base = env.reset(s).teacher;
     for (int y = 1; y <= LavaCrossing::kInterior; ++y)
@@ -588,19 +593,31 @@ TEST(LavaCrossingOracle, MistakesAreFixedPerStateAndCopyable) {
           if (std::count(o.begin(), o.end(), 1.0f) != 1) continue;  // a pocket cut off from the goal
           const auto d = wrong.act(t).probs;
           ASSERT_EQ(std::count(d.begin(), d.end(), 1.0f), 1);
-          ASSERT_EQ(again.act(t).probs, d) << "the same state, the same label";
-          differ += argmax(d) != argmax(o);
-          ++states;
+          const Vec view = grid::view_one_hot(grid::Pose{x, y, dir}, LavaCrossing::kView, LavaCrossing::kCellTypes,
+                                              [&](int wx, int wy) { return static_cast<int>(env.cell_type(wx, wy)); });
+          Group& g = groups[view];
+          g.all_oracle = g.all_oracle && argmax(d) == argmax(o);
+          g.labels.insert(argmax(d));
         }
   }
-  const double f = static_cast<double>(differ) / states;
-  EXPECT_LE(f, 0.2 + 0.02) << states << " states";
-  EXPECT_GE(f, 0.1);
+  int mistaken = 0, shared = 0;
+  for (const auto& [view, g] : groups) {
+    if (g.all_oracle) continue;
+    ++mistaken;
+    EXPECT_EQ(g.labels.size(), 1u) << "a mistaken view has one fixed label";
+    shared += g.labels.size() == 1;
+  }
+  EXPECT_GT(mistaken, 0);
+  // Views whose fixed action happens to be the oracle's in every state count as not mistaken.
+  EXPECT_LE(static_cast<double>(mistaken) / groups.size(), 0.2 + 0.03) << groups.size() << " views";
+  EXPECT_GE(static_cast<double>(mistaken) / groups.size(), 0.05) << groups.size() << " views";
+  EXPECT_EQ(shared, mistaken);
 }
 
 TEST(LavaCrossingOracle, MistakesRolledOutFailSometimes) {
-  // The configs' 80% and 40% teachers (tgrl_teacher_eval --argmax over 4000 episodes: 0.79 / 0.39;
-  // the failures mostly loops to the time limit, some lava).
+  // The configs' "80%" and 40% teachers (tgrl_teacher_eval --argmax over 4000 episodes: 0.74 /
+  // 0.43: a common view flips between 0.008 and 0.009, so success moves in steps); the failures
+  // mostly loops to the time limit, some lava.
   auto success = [](double m) {
     auto env = env_from("{name: lava_crossing, obs: vector}");
     auto teacher = teacher_from(*env, "{name: oracle, mistakes: " + std::to_string(m) + "}");
@@ -609,8 +626,8 @@ TEST(LavaCrossingOracle, MistakesRolledOutFailSometimes) {
     for (int ep = 0; ep < n; ++ep) successes += run_teacher(*env, *teacher, 9000 + static_cast<uint64_t>(ep)).last.success;
     return static_cast<double>(successes) / n;
   };
-  EXPECT_NEAR(success(0.01), 0.8, 0.06);
-  EXPECT_NEAR(success(0.038), 0.4, 0.06);
+  EXPECT_NEAR(success(0.009), 0.74, 0.06);
+  EXPECT_NEAR(success(0.04), 0.43, 0.06);
 }
 
 TEST(LavaCrossingConfig, ReadThroughMakeEnvAndRefusesBadKeys) {

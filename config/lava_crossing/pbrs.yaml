@@ -10,7 +10,7 @@ env:
 teacher:
   name: oracle
   success_rate: 1.0  # 0.8 / 0.4: the paper's sub-optimal teachers (Table 1); the committed teacher walks into the nearest lava
-  # slip: 0.12 / mistakes: 0.038 (instead): the other two 40% constructions (README, "Sub-optimal teachers")
+  # slip: 0.12 / mistakes: 0.04 (instead): the other two 40% constructions (README, "Sub-optimal teachers")
 algo:
   name: pbrs
   imitation_steps: 5000  # phase 1: TSL policy pi_f and its value; then SAC on r + gamma V_f(h') - V_f(h)

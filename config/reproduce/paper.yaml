@@ -17,11 +17,12 @@ methods:
   cosil: {sweep: {key: algo.target_divergence, values: [0.1, 0.3, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0]}}
 # Sub-optimal teachers: teacher.success_rate (commit to failing at reset), and two other Lava
 # constructions calibrated to the same rates with tgrl_teacher_eval (4000 episodes): per-step
-# slips toward lava (sampled: 0.81 / 0.40) and fixed per-state mistakes (argmax: 0.79 / 0.39).
+# slips toward lava (sampled: 0.81 / 0.40) and fixed mistakes in hashed student views (argmax:
+# 0.74 / 0.43; success moves in steps with `mistakes`, 0.008 gives 0.95).
 table1:
   envs: [tiger_door, lava_crossing]
   teachers: [1.0, 0.8, 0.4]
   constructions:
     slip: {lava_crossing: {0.8: 0.04, 0.4: 0.12}}
-    mistakes: {lava_crossing: {0.8: 0.01, 0.4: 0.038}}
+    mistakes: {lava_crossing: {0.8: 0.009, 0.4: 0.04}}
 lambda_init: {env: lava_crossing, values: [1, 9, 99]}

@@ -244,8 +244,6 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
 
   if (map != map_ || to_goal_.cells().empty()) {  // a new map: rebuild both path tables
     map_ = map;
-    map_hash_ = 0x243f6a8885a308d3ULL;  // the mistakes' state hash starts from the map's
-    for (uint8_t f : map_) map_hash_ = mix64(map_hash_ ^ f);
     std::vector<grid::Cell> goal(static_cast<size_t>(S) * S, grid::Cell::kBlocked), lava = goal;
     for (int y = 1; y <= N; ++y)
       for (int x = 1; x <= N; ++x) {
@@ -268,9 +266,20 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
       a = to_goal_.best_action(p);  // no lava reachable (no rivers): the goal after all
       if (cfg_.slip > 0.0) slip_a = to_lava_paths_.best_action(p);
       if (cfg_.mistakes > 0.0) {
-        const uint64_t h = mix64(map_hash_ ^ static_cast<uint64_t>((p.y * S + p.x) * 4 + p.dir));
-        const int wrong = to_lava_paths_.best_action(p);
-        if (static_cast<double>(h >> 11) * 0x1.0p-53 < cfg_.mistakes && wrong >= 0) a = wrong, slip_a = -1;
+        // A hash of the student's egocentric view (the cell types it shows, as in student_obs):
+        // every state that looks the same to the student gets the same mistake.
+        uint64_t h = 0x243f6a8885a308d3ULL;
+        for (int row = 0; row < LavaCrossing::kView; ++row)
+          for (int col = 0; col < LavaCrossing::kView; ++col) {
+            int wx = 0, wy = 0;
+            grid::view_to_world(p, LavaCrossing::kView, col, row, wx, wy);
+            const bool wall = LavaCrossing::is_wall(wx, wy);
+            const int type = wall ? 0 : map_[(wy - 1) * N + (wx - 1)] ? 1
+                           : (wx == LavaCrossing::kGoalX && wy == LavaCrossing::kGoalY) ? 2 : 3;
+            h = mix64(h ^ static_cast<uint64_t>((row * LavaCrossing::kView + col) * 4 + type));
+          }
+        if (static_cast<double>(h >> 11) * 0x1.0p-53 < cfg_.mistakes)
+          a = static_cast<int>(mix64(h) % LavaCrossing::kNumActions), slip_a = -1;
       }
     }
   }

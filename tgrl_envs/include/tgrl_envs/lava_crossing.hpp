@@ -128,11 +128,11 @@ struct LavaCrossingOracleConfig {
   /// its argmax stays the oracle's. In [0, 1); 0 (default): off. Combines with success_rate (an
   /// episode committed to lava ignores it).
   double slip = 0.0;
-  /// `mistakes`: a third construction, systematic like an under-trained teacher's errors: in this
-  /// fraction of the (map, x, y, heading) states, chosen by a fixed hash, the label is a one-hot
-  /// on the first step toward the nearest lava instead of the goal action. The same state always
-  /// gets the same label, so imitation copies the errors; reward can correct them. In [0, 1);
-  /// 0 (default): off.
+  /// `mistakes`: a third construction, systematic errors the student can see: for this fraction
+  /// of the possible egocentric 5x5 views (chosen by a fixed hash of the view's cell types), the
+  /// label is a one-hot on a fixed action (also from the hash) instead of the goal action. Every
+  /// state that looks the same to the student gets the same label, so imitation copies the errors
+  /// (loops, lava); reward can correct them. In [0, 1); 0 (default): off.
   double mistakes = 0.0;
   static LavaCrossingOracleConfig from(ConfigReader& r);
 };
@@ -144,7 +144,7 @@ struct LavaCrossingOracleConfig {
 /// episode always fails (with at least one river there is always reachable lava; with none it
 /// falls back to the goal). With `slip` > 0 each label is the mixture described there (no
 /// randomness: a sampled teacher's success comes from sampling it, `tgrl_teacher_eval`).
-/// With `mistakes` > 0 the hashed states get the lava step as a one-hot (deterministic).
+/// With `mistakes` > 0 the hashed views get their fixed action as a one-hot (deterministic).
 /// At a terminal pose (goal or lava) it returns the uniform distribution.
 class LavaCrossingOracle : public Teacher {
  public:
@@ -160,7 +160,6 @@ class LavaCrossingOracle : public Teacher {
   bool to_lava_ = false;
   // Paths for the last map seen (rebuilt when the lava map changes).
   std::vector<uint8_t> map_;
-  uint64_t map_hash_ = 0;
   grid::HeadingPaths to_goal_, to_lava_paths_;
 };
 
