@@ -273,10 +273,11 @@ ActionDist LavaCrossingOracle::act(const Vec& obs) {
           for (int col = 0; col < LavaCrossing::kView; ++col) {
             int wx = 0, wy = 0;
             grid::view_to_world(p, LavaCrossing::kView, col, row, wx, wy);
-            const bool wall = LavaCrossing::is_wall(wx, wy);
-            const int type = wall ? 0 : map_[(wy - 1) * N + (wx - 1)] ? 1
-                           : (wx == LavaCrossing::kGoalX && wy == LavaCrossing::kGoalY) ? 2 : 3;
-            h = mix64(h ^ static_cast<uint64_t>((row * LavaCrossing::kView + col) * 4 + type));
+            const int type = LavaCrossing::is_wall(wx, wy)                               ? LavaCrossing::kWall
+                             : map_[(wy - 1) * N + (wx - 1)]                               ? LavaCrossing::kLava
+                             : wx == LavaCrossing::kGoalX && wy == LavaCrossing::kGoalY ? LavaCrossing::kGoal
+                                                                                          : LavaCrossing::kFloor;
+            h = mix64(h ^ static_cast<uint64_t>((row * LavaCrossing::kView + col) * LavaCrossing::kCellTypes + type));
           }
         if (static_cast<double>(h >> 11) * 0x1.0p-53 < cfg_.mistakes)
           a = static_cast<int>(mix64(h) % LavaCrossing::kNumActions), slip_a = -1;
