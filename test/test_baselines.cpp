@@ -163,6 +163,27 @@ TEST(Pbrs, ImitatesThenShapesAfterImitationSteps) {
   EXPECT_THROW(algo->make_actor(PolicyId::Aux), std::logic_error);
 }
 
+// potential_scale 0 is the no-shaping ablation: phase 2 learns from the raw reward.
+TEST(Pbrs, PotentialScaleZeroLeavesTheRewardUnshaped) {
+  for (double scale : {0.0, 1.0}) {
+    std::mt19937_64 rng(3);
+    ReplayBuffer buf(4, 1, 4, {});
+    std::vector<Episode> eps;
+    for (int e = 0; e < 4; ++e) eps.push_back(toy_episode(5, rng, 1.f, e % 2 == 0));
+    for (auto& e : eps) buf.add(e);
+    auto algo = make("{name: pbrs, imitation_steps: 1, potential_scale: " + std::to_string(scale) +
+                     ", net: {lstm: 16, mlp: [16]}}");
+    algo->update(buf.sample(4, 0.9, rng));  // phase 1 fits V_f a little
+    algo->end_iteration({&eps[0]});
+    Stats st = algo->update(buf.sample(4, 0.9, rng));
+    ASSERT_EQ(stat(st, "phase"), 2.0);
+    if (scale == 0.0)
+      EXPECT_EQ(stat(st, "shaping"), 0.0);
+    else
+      EXPECT_NE(stat(st, "shaping"), 0.0);
+  }
+}
+
 // ---------------------------------------------------------------- registry and configs
 TEST(Baselines, RegistryListsThem) {
   for (const char* n : {"cosil", "advisor", "pbrs", "rl", "fixed", "tsl", "tgrl"})
@@ -187,6 +208,7 @@ TEST(Baselines, RefuseBadKeys) {
   EXPECT_NE(error_of("{name: cosil, coef_lr: -1}").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("{name: advisor, kl_tau: -1}").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("{name: pbrs, imitation_steps: -5}").find("out of range"), std::string::npos);
+  EXPECT_NE(error_of("{name: pbrs, potential_scale: -1}").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("{name: advisor, alpha: 3}").find("alpha"), std::string::npos);  // TGRL's key: unknown here
   EXPECT_EQ(error_of("{name: cosil, target_divergence: 0.3}"), "");
   ActionSpec box;

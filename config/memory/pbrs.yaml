@@ -12,6 +12,7 @@ teacher:
 algo:
   name: pbrs
   imitation_steps: 5000  # phase 1: TSL policy pi_f and its value; then SAC on r + gamma V_f(h') - V_f(h)
+  potential_scale: 1.0   # r + k (gamma V_f(h') - V_f(h)); 0: the same two phases without shaping (ablation)
   gamma: 0.9
   tau: 0.005
   lr: 3.0e-4

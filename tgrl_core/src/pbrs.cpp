@@ -6,8 +6,9 @@
 //       y_f = r + gamma (1 - d) sum_a' pi_f(a'|h') min Q_f^tgt(h',a');
 //     pi_f acts and is what make_actor(Main) evaluates.
 //  2. shaping (the rest): pi_f and Q_f are frozen; SAC (Q_R, pi) learns from scratch on
-//       r' = r + gamma V_f(h') - V_f(h),  V_f(h) = sum_a pi_f(a|h) min Q_f(h,a),  V_f(h') = 0 if terminal,
-//     and pi acts. The phase changes at an iteration boundary: end_iteration counts the env steps
+//       r' = r + k (gamma V_f(h') - V_f(h)),  V_f(h) = sum_a pi_f(a|h) min Q_f(h,a),  V_f(h') = 0 if terminal,
+//     and pi acts. k is `potential_scale` (1: PBRS; 0: the same two phases with no shaping, the
+//     ablation that separates the potential from the rest of the machinery). The phase changes at an iteration boundary: end_iteration counts the env steps
 //     of the episodes collected, so the learner needs nothing from the trainer but those episodes.
 #include <sstream>
 
@@ -46,8 +47,9 @@ class PhaseActor : public Actor {
 
 class PbrsDiscrete : public GuidedSacDiscrete {
  public:
-  PbrsDiscrete(const AlgorithmContext& ctx, DiscreteSacConfig cfg, Guidance g, int64_t imitation_steps)
-      : GuidedSacDiscrete("pbrs", ctx, cfg, g), imitation_steps_(imitation_steps) {
+  PbrsDiscrete(const AlgorithmContext& ctx, DiscreteSacConfig cfg, Guidance g, int64_t imitation_steps,
+               double potential_scale)
+      : GuidedSacDiscrete("pbrs", ctx, cfg, g), imitation_steps_(imitation_steps), scale_(potential_scale) {
     shaping_ = imitation_steps_ == 0;
   }
   std::unique_ptr<Actor> make_actor(PolicyId which) override {
@@ -97,7 +99,8 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     torch::NoGradGuard ng;
     auto pf = torch::softmax(nets_.pi_imit->forward(v.in), 1);
     auto value = (pf * twin_min0(nets_.q_f->forward(v.in), K_)).sum(1);  // V_f at every position
-    auto shaped = reward + (1.0 - v.done) * cfg_.gamma * value.index_select(0, v.nxt) - value.index_select(0, v.cur);
+    auto shaped =
+        reward + scale_ * ((1.0 - v.done) * cfg_.gamma * value.index_select(0, v.nxt) - value.index_select(0, v.cur));
     st_shaping_ = (shaped - reward).mean().item<double>();
     return shaped;
   }
@@ -117,6 +120,7 @@ class PbrsDiscrete : public GuidedSacDiscrete {
 
  private:
   int64_t imitation_steps_, steps_ = 0;
+  double scale_;
   bool shaping_ = false;
   double st_shaping_ = 0;
 };
@@ -128,7 +132,8 @@ std::unique_ptr<Algorithm> make_pbrs(const AlgorithmContext& ctx, ConfigReader& 
   Guidance g;
   g.kind = Guidance::Kind::Pbrs;
   const int64_t steps = r.get_int("imitation_steps", 5000, 1, int64_t(1) << 40);
-  return std::make_unique<PbrsDiscrete>(ctx, DiscreteSacConfig::from(r), g, steps);
+  const double scale = r.get_double("potential_scale", 1.0, 0.0, 10.0);
+  return std::make_unique<PbrsDiscrete>(ctx, DiscreteSacConfig::from(r), g, steps, scale);
 }
 
 }  // namespace tgrl
