@@ -141,9 +141,9 @@ TEST(Advisor, LossIsWeightedCrossEntropyPlusRl) {
 
 // ---------------------------------------------------------------- PBRS
 TEST(Pbrs, ShapedRewardByHand) {
-  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(1.0, 0.9, 2.0, 0.5, false), 1.0 + 0.9 * 2.0 - 0.5);
-  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(1.0, 0.9, 2.0, 0.5, true), 1.0 - 0.5);  // V_f(terminal) = 0
-  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(0.0, 0.9, 0.0, 0.0, false), 0.0);
+  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(1.0, 0.9, 2.0, 0.5, 1.0), 1.0 + 0.9 * 2.0 - 0.5);  // not_done 1
+  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(1.0, 0.9, 2.0, 0.5, 0.0), 1.0 - 0.5);  // V_f(terminal) = 0
+  EXPECT_DOUBLE_EQ(pbrs_shaped_reward(0.0, 0.9, 0.0, 0.0, 1.0), 0.0);
 }
 
 TEST(Pbrs, ImitatesThenShapesAfterImitationSteps) {

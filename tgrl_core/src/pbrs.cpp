@@ -99,8 +99,8 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     torch::NoGradGuard ng;
     auto pf = torch::softmax(nets_.pi_imit->forward(v.in), 1);
     auto value = (pf * twin_min0(nets_.q_f->forward(v.in), K_)).sum(1);  // V_f at every position
-    auto shaped =
-        reward + scale_ * ((1.0 - v.done) * cfg_.gamma * value.index_select(0, v.nxt) - value.index_select(0, v.cur));
+    auto shaped = pbrs_shaped_reward(reward, cfg_.gamma, value.index_select(0, v.nxt), value.index_select(0, v.cur),
+                                     1.0 - v.done, scale_);
     st_shaping_ = (shaped - reward).mean().item<double>();
     return shaped;
   }

@@ -43,10 +43,12 @@ class CosilCoefficient {
 /// `teacher` and `aux_logp` hold K values each.
 double advisor_weight(int64_t K, const float* teacher, const float* aux_logp, double tau, double ce_clip);
 
-/// PBRS (Walsman et al. 2023): `r' = r + gamma V_f(h') - V_f(h)`, with `V_f(h') = 0` when h' is
-/// terminal (a time limit is not terminal: V_f(h') is kept).
-inline double pbrs_shaped_reward(double r, double gamma, double v_next, double v_cur, bool terminal) {
-  return r + gamma * (terminal ? 0.0 : v_next) - v_cur;
+/// PBRS (Walsman et al. 2023): `r' = r + k (gamma V_f(h') - V_f(h))`, with `V_f(h') = 0` when h' is
+/// terminal (`not_done` 0; a time limit is not terminal: V_f(h') is kept) and k = `potential_scale`
+/// (1: PBRS, 0: no shaping). One rule for plain numbers (tests) and tensors (the learner, pbrs.cpp).
+template <class T>
+T pbrs_shaped_reward(const T& r, double gamma, const T& v_next, const T& v_cur, const T& not_done, double k = 1.0) {
+  return r + k * (gamma * not_done * v_next - v_cur);
 }
 
 }  // namespace tgrl
