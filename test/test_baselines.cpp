@@ -41,6 +41,16 @@ Episode toy_episode(int L, std::mt19937_64& rng, float reward = 0.f, bool termin
   return ep;
 }
 
+/// Four toy episodes of 5 steps (reward 1; every other one terminated) and a buffer holding them.
+struct ToyEpisodes {
+  std::vector<Episode> eps;
+  ReplayBuffer buf;
+  explicit ToyEpisodes(std::mt19937_64& rng) : buf(4, 1, 4, {}) {
+    for (int e = 0; e < 4; ++e) eps.push_back(toy_episode(5, rng, 1.f, e % 2 == 0));
+    for (auto& e : eps) buf.add(e);
+  }
+};
+
 std::unique_ptr<Algorithm> make(const std::string& yaml) {
   ObsSpec os{{4}};
   ActionSpec as;
@@ -148,10 +158,8 @@ TEST(Pbrs, ShapedRewardByHand) {
 
 TEST(Pbrs, ImitatesThenShapesAfterImitationSteps) {
   std::mt19937_64 rng(2);
-  ReplayBuffer buf(4, 1, 4, {});
-  std::vector<Episode> eps;
-  for (int e = 0; e < 4; ++e) eps.push_back(toy_episode(5, rng, 1.f, e % 2 == 0));
-  for (auto& e : eps) buf.add(e);
+  ToyEpisodes toy(rng);
+  auto& [eps, buf] = toy;
   auto algo = make("{name: pbrs, imitation_steps: 12, net: {lstm: 16, mlp: [16]}}");
   EXPECT_EQ(stat(algo->update(buf.sample(4, 0.9, rng)), "phase"), 1.0);
   algo->end_iteration({&eps[0], &eps[1]});  // 10 < 12 steps
@@ -167,10 +175,8 @@ TEST(Pbrs, ImitatesThenShapesAfterImitationSteps) {
 TEST(Pbrs, PotentialScaleZeroLeavesTheRewardUnshaped) {
   for (double scale : {0.0, 1.0}) {
     std::mt19937_64 rng(3);
-    ReplayBuffer buf(4, 1, 4, {});
-    std::vector<Episode> eps;
-    for (int e = 0; e < 4; ++e) eps.push_back(toy_episode(5, rng, 1.f, e % 2 == 0));
-    for (auto& e : eps) buf.add(e);
+    ToyEpisodes toy(rng);
+    auto& [eps, buf] = toy;
     auto algo = make("{name: pbrs, imitation_steps: 1, potential_scale: " + std::to_string(scale) +
                      ", net: {lstm: 16, mlp: [16]}}");
     algo->update(buf.sample(4, 0.9, rng));  // phase 1 fits V_f a little
