@@ -49,10 +49,6 @@ class SeqActor : public Actor {
   Vec dist_;
 };
 
-torch::Tensor twin_min(const torch::Tensor& q, int64_t head, int64_t K) {
-  return torch::min(q.narrow(1, head * K, K), q.narrow(1, (head + 1) * K, K));
-}
-
 }  // namespace
 
 GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& ctx, DiscreteSacConfig cfg,

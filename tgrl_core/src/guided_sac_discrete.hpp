@@ -23,6 +23,12 @@
 
 namespace tgrl {
 
+/// Clipped double-Q: the element-wise min of the twin heads in column blocks `head` and `head + 1`
+/// (K columns each) of a critic output whose K-action heads lie side by side.
+inline torch::Tensor twin_min(const torch::Tensor& q, int64_t head, int64_t K) {
+  return torch::min(q.narrow(1, head * K, K), q.narrow(1, (head + 1) * K, K));
+}
+
 /// The shared SAC keys with the gridworld defaults (entropy 1, 10% random actions, task-only
 /// Q_R: with soft_q false the entropy weight only regularizes the actors, so dithering earns no
 /// value on sparse-reward gridworlds).

@@ -20,8 +20,6 @@ namespace tgrl {
 
 namespace {
 
-torch::Tensor twin_min0(const torch::Tensor& q, int64_t K) { return torch::min(q.narrow(1, 0, K), q.narrow(1, K, K)); }
-
 /// Acts with pi_f while the learner imitates, with pi once it shapes; chosen at each episode's start.
 class PhaseActor : public Actor {
  public:
@@ -79,7 +77,7 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     {
       torch::NoGradGuard ng;
       auto qn = logq.exp().index_select(0, v.nxt);
-      auto qt = twin_min0(nets_.q_f_tgt->forward(v.in).index_select(0, v.nxt), K_);
+      auto qt = twin_min(nets_.q_f_tgt->forward(v.in).index_select(0, v.nxt), 0, K_);
       y = rew + (1.0 - v.done) * cfg_.gamma * (qn * qt).sum(1);
     }
     auto qc = nets_.q_f->forward(v.in).index_select(0, v.cur);
@@ -98,7 +96,7 @@ class PbrsDiscrete : public GuidedSacDiscrete {
   torch::Tensor task_reward(const BatchView& v, torch::Tensor reward) override {
     torch::NoGradGuard ng;
     auto pf = torch::softmax(nets_.pi_imit->forward(v.in), 1);
-    auto value = (pf * twin_min0(nets_.q_f->forward(v.in), K_)).sum(1);  // V_f at every position
+    auto value = (pf * twin_min(nets_.q_f->forward(v.in), 0, K_)).sum(1);  // V_f at every position
     auto shaped = pbrs_shaped_reward(reward, cfg_.gamma, value.index_select(0, v.nxt), value.index_select(0, v.cur),
                                      1.0 - v.done, scale_);
     st_shaping_ = (shaped - reward).mean().item<double>();
