@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
 
@@ -512,6 +513,19 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   EXPECT_EQ(a.trainer->updates(), b.trainer->updates());
   EXPECT_EQ(a.trainer->algorithm().lambda(), b.trainer->algorithm().lambda());
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));  // bitwise equal networks
+  // stats.csv: every update statistic, averaged over the iteration, at each metrics row (2 and 4);
+  // the resumed run has the same file (its first row came back from the checkpoint).
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string stats_a = slurp(dir_a + "/stats.csv");
+  EXPECT_EQ(stats_a.rfind("env_steps,updates,key,value\n", 0), 0u) << stats_a;
+  EXPECT_NE(stats_a.find(",6,q_gap,"), std::string::npos) << stats_a;   // iteration 2: updates 4-6
+  EXPECT_NE(stats_a.find(",12,loss_q,"), std::string::npos) << stats_a;  // iteration 4
+  EXPECT_EQ(stats_a, slurp(dir_b + "/stats.csv"));
+  ASSERT_FALSE(a.trainer->iteration_stats().empty());
+  for (auto& kv : a.trainer->iteration_stats()) EXPECT_TRUE(std::isfinite(kv.second)) << kv.first;
   // and a run that is not resumed differs (the probe is sensitive)
   auto c = build_run_from_file(path, {"seed=4", "train.env_steps=100000"}, "", nullptr);
   c.trainer->log = nullptr;

@@ -228,6 +228,10 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   st.emplace_back("entropy", -(p_c * logp_c).sum(1).mean().item<double>());
   st.emplace_back("diff", diff);
   st.emplace_back("diff_norm", ndiff);
+  if (has_reward_critic_ && K_ >= 2) {  // the margin the greedy policy reads: best minus second-best Q_R
+    auto top = std::get<0>(qr_main.topk(2, 1));
+    st.emplace_back("q_gap", (top.select(1, 0) - top.select(1, 1)).mean().item<double>());
+  }
   return st;
 }
 

@@ -99,12 +99,15 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     auto value = (pf * twin_min(nets_.q_f->forward(v.in), 0, K_)).sum(1);  // V_f at every position
     auto shaped = pbrs_shaped_reward(reward, cfg_.gamma, value.index_select(0, v.nxt), value.index_select(0, v.cur),
                                      1.0 - v.done, scale_);
-    st_shaping_ = (shaped - reward).mean().item<double>();
+    auto f = shaped - reward;
+    st_shaping_ = f.mean().item<double>();
+    st_shaping_abs_ = f.abs().mean().item<double>();
     return shaped;
   }
   void after_actor(const BatchView& v, const torch::Tensor& p_c, Stats& st) override {
     st.emplace_back("phase", 2.0);
     st.emplace_back("shaping", st_shaping_);
+    st.emplace_back("shaping_abs", st_shaping_abs_);
   }
   StringList extra_state() const override {
     return {{"pbrs", std::to_string(steps_) + " " + std::to_string(int(shaping_))}};
@@ -120,7 +123,7 @@ class PbrsDiscrete : public GuidedSacDiscrete {
   int64_t imitation_steps_, steps_ = 0;
   double scale_;
   bool shaping_ = false;
-  double st_shaping_ = 0;
+  double st_shaping_ = 0, st_shaping_abs_ = 0;
 };
 
 }  // namespace

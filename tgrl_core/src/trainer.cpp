@@ -62,6 +62,29 @@ ReplayConfig with_goals(ReplayConfig rc, const Env& env) {
   }
   return rc;
 }
+
+// The per-key means of a sequence of update statistics, keys in first-seen order.
+class StatsMean {
+ public:
+  void add(const Stats& s) {
+    for (const auto& kv : s) {
+      size_t i = 0;
+      while (i < sum_.size() && sum_[i].first != kv.first) ++i;
+      if (i == sum_.size()) sum_.emplace_back(kv.first, 0.0), n_.push_back(0);
+      sum_[i].second += kv.second;
+      ++n_[i];
+    }
+  }
+  Stats mean() const {
+    Stats m = sum_;
+    for (size_t i = 0; i < m.size(); ++i) m[i].second /= static_cast<double>(n_[i]);
+    return m;
+  }
+
+ private:
+  Stats sum_;
+  std::vector<int64_t> n_;
+};
 }  // namespace
 
 Episode run_episode(Env& env, Teacher* teacher, Actor& actor, uint64_t seed, bool deterministic,
@@ -268,13 +291,17 @@ bool Trainer::iterate() {
   for (auto& e : fresh) ptrs.push_back(&e);
 
   // 2. Update.
+  iter_stats_.clear();
   if (buffer_.num_episodes() >= cfg_.start_episodes) {
     const double t0 = now_s();
+    StatsMean mean;
     for (int64_t u = 0; u < cfg_.updates_per_iter; ++u) {
       SequenceBatch b = buffer_.sample(cfg_.batch, algo_->gamma(), rng_);
       last_stats_ = algo_->update(b);
+      mean.add(last_stats_);
       ++updates_;
     }
+    iter_stats_ = mean.mean();
     update_seconds_ += now_s() - t0;
   }
   // 3. Dual step (per-iteration estimators) and bookkeeping.
@@ -347,6 +374,14 @@ void Trainer::write_metrics_row(const EvalResult& ev) {
      << (update_seconds_ > 0 ? static_cast<double>(updates_) / update_seconds_ : 0.0) << '\n';
   metrics_csv_ += os.str();
   if (!out_dir_.empty()) write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
+  if (!iter_stats_.empty()) {
+    if (stats_csv_.empty()) stats_csv_ = "env_steps,updates,key,value\n";
+    std::ostringstream ss;
+    ss << std::setprecision(6);
+    for (const auto& kv : iter_stats_) ss << env_steps_ << ',' << updates_ << ',' << kv.first << ',' << kv.second << '\n';
+    stats_csv_ += ss.str();
+    if (!out_dir_.empty()) write_file_atomic(out_dir_ + "/stats.csv", stats_csv_);
+  }
   // Progress line.
   const double frac = static_cast<double>(env_steps_) / static_cast<double>(cfg_.env_steps);
   const double eta = frac > 0 ? w * (1 - frac) / frac : 0;
@@ -408,7 +443,7 @@ void Trainer::save_checkpoint(const std::string& path) const {
      << recent_return_ << ' ' << recent_aux_success_ << ' ' << recent_aux_return_ << ' ' << cfg_.env_steps << '\n'
      << rng_;
   std::vector<std::pair<std::string, std::string>> sections{
-      {"trainer", st.str()}, {"algorithm", algo_->save_state()}, {"metrics", metrics_csv_}};
+      {"trainer", st.str()}, {"algorithm", algo_->save_state()}, {"metrics", metrics_csv_}, {"stats", stats_csv_}};
   if (cfg_.checkpoint_buffer) {
     std::ostringstream bs;
     buffer_.save(bs);
@@ -437,14 +472,20 @@ void Trainer::load_checkpoint(const std::string& path) {
   algo_->load_state(get("algorithm"));
   metrics_csv_ = get("metrics");
   bool has_buffer = false;
+  stats_csv_.clear();  // optional: checkpoints written before stats.csv existed have none
   for (auto& kv : sections)
     if (kv.first == "buffer") {
       std::istringstream bs(kv.second);
       buffer_.load(bs);
       has_buffer = true;
+    } else if (kv.first == "stats") {
+      stats_csv_ = kv.second;
     }
   if (!has_buffer && log) log("warning: checkpoint has no replay buffer; resuming with an empty one (not exact)");
-  if (!out_dir_.empty()) write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
+  if (!out_dir_.empty()) {
+    write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
+    if (!stats_csv_.empty()) write_file_atomic(out_dir_ + "/stats.csv", stats_csv_);
+  }
   // Fresh actors: their recurrent state is per episode and episodes start at iteration boundaries.
   actor_main_ = algo_->make_actor(PolicyId::Main);
   if (algo_->collects_with_aux()) actor_aux_ = algo_->make_actor(PolicyId::Aux);

@@ -87,6 +87,9 @@ class Trainer {
   double aux_success() const { return recent_aux_success_; }
   double aux_return() const { return recent_aux_return_; }
   const Stats& last_stats() const { return last_stats_; }
+  /// Every statistic of the last iteration's updates, averaged over them (empty if it made none).
+  /// Each metrics row also writes these to stats.csv, one (key, value) per line.
+  const Stats& iteration_stats() const { return iter_stats_; }
   /// The evaluation run by the last iterate(), or nullptr if it ran none.
   const EvalResult* last_eval() const { return evaluated_ ? &last_eval_ : nullptr; }
   /// Whether the last iterate() wrote checkpoint_path().
@@ -118,11 +121,12 @@ class Trainer {
   double wall_to_target_ = -1, wall_offset_ = 0, update_seconds_ = 0;
   double recent_success_ = 0, recent_return_ = 0;  // over the last iteration's main-policy episodes
   double recent_aux_success_ = 0, recent_aux_return_ = 0;  // ... and its pi_R episodes
-  Stats last_stats_;
+  Stats last_stats_, iter_stats_;
   int64_t dropped_ = 0;
   bool evaluated_ = false, checkpointed_ = false;
   EvalResult last_eval_;
   std::string metrics_csv_;  // everything written to metrics.csv (restored on resume)
+  std::string stats_csv_;    // ... and to stats.csv
 };
 
 }  // namespace tgrl
