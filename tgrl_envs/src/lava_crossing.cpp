@@ -34,10 +34,7 @@ int uniform_int(std::mt19937_64& rng, int n) {
 
 LavaCrossingConfig LavaCrossingConfig::from(ConfigReader& r) {
   LavaCrossingConfig c;
-  const std::string obs = r.get_enum("obs", "pixels", {"pixels", "vector"});
-  c.obs = obs == "vector" ? Obs::Vector : Obs::Pixels;
-  c.noise = r.get_double("noise", c.noise, 0.0, 1.0);
-  c.max_steps = static_cast<int>(r.get_int("max_steps", c.max_steps, 1, 10000));
+  grid::read_common_keys(r, c);
   c.rivers = static_cast<int>(r.get_int("rivers", c.rivers, 0, LavaCrossing::kMaxRivers));
   return c;
 }

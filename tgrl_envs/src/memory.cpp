@@ -21,10 +21,7 @@ constexpr grid::Rgb kColours[Memory::kCellTypes] = {grid::kWallColour, grid::kFl
 
 MemoryConfig MemoryConfig::from(ConfigReader& r) {
   MemoryConfig c;
-  const std::string obs = r.get_enum("obs", "pixels", {"pixels", "vector"});
-  c.obs = obs == "vector" ? Obs::Vector : Obs::Pixels;
-  c.noise = r.get_double("noise", c.noise, 0.0, 1.0);
-  c.max_steps = static_cast<int>(r.get_int("max_steps", c.max_steps, 1, 10000));
+  grid::read_common_keys(r, c);
   return c;
 }
 

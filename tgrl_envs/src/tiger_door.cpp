@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "random_bits.hpp"
+#include "tgrl_envs/gridworld.hpp"
 
 namespace tgrl::envs {
 
@@ -15,66 +16,25 @@ namespace {
 constexpr int kDx[TigerDoor::kNumActions] = {0, 1, 0, -1};
 constexpr int kDy[TigerDoor::kNumActions] = {-1, 0, 1, 0};
 
-struct Rgb {
-  float r, g, b;
-};
-constexpr Rgb kWall{0.5f, 0.5f, 0.5f};
-constexpr Rgb kFloor{0.0f, 0.0f, 0.0f};
-constexpr Rgb kAgent{1.0f, 0.0f, 0.0f};
-constexpr Rgb kButtonColour{1.0f, 0.4f, 0.7f};
-constexpr Rgb kDoorUnknown{1.0f, 1.0f, 0.0f};
-constexpr Rgb kGoalColour{0.0f, 1.0f, 0.0f};
-constexpr Rgb kTrapColour{0.0f, 0.0f, 1.0f};
+constexpr char kWho[] = "tiger_door";
+constexpr char kOracle[] = "tiger_door oracle";
+
+// Tiger Door's own colours; walls, floor, agent and goal are the shared grid colours.
+constexpr grid::Rgb kButtonColour{1.0f, 0.4f, 0.7f};
+constexpr grid::Rgb kDoorUnknown{1.0f, 1.0f, 0.0f};
+constexpr grid::Rgb kTrapColour{0.0f, 0.0f, 1.0f};
 
 // The colour of cell c in the (noiseless) picture. The agent is drawn over whatever it stands on.
-Rgb cell_colour(GridCell c, GridCell agent, bool lit, int goal) {
-  if (c == agent) return kAgent;
-  if (TigerDoor::is_wall(c)) return kWall;
+grid::Rgb cell_colour(GridCell c, GridCell agent, bool lit, int goal) {
+  if (c == agent) return grid::kAgentColour;
+  if (TigerDoor::is_wall(c)) return grid::kWallColour;
   if (c == TigerDoor::kButton) return kButtonColour;
   for (int d = 0; d < 2; ++d)
-    if (c == TigerDoor::kDoors[d]) return !lit ? kDoorUnknown : (d == goal ? kGoalColour : kTrapColour);
-  return kFloor;
+    if (c == TigerDoor::kDoors[d]) return !lit ? kDoorUnknown : (d == goal ? grid::kGoalColour : kTrapColour);
+  return grid::kFloorColour;
 }
 
-// Fills `out` with standard normal samples (Box-Muller, both values of each pair used).
-void fill_standard_normal(std::mt19937_64& rng, std::vector<double>& out) {
-  constexpr double kTwoPi = 6.283185307179586476925;
-  for (size_t i = 0; i < out.size(); i += 2) {
-    const double u1 = 1.0 - uniform01(rng);  // (0, 1], so log() is finite
-    const double u2 = uniform01(rng);
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    out[i] = r * std::cos(kTwoPi * u2);
-    if (i + 1 < out.size()) out[i + 1] = r * std::sin(kTwoPi * u2);
-  }
-}
-
-// Decodes one discrete action, or throws InvalidInput.
-int parse_action(const Vec& action) {
-  if (action.size() != 1)
-    throw InvalidInput("tiger_door: an action is 1 float (the index 0..3), got " +
-                       std::to_string(action.size()));
-  const float a = action[0];
-  if (!std::isfinite(a)) throw InvalidInput("tiger_door: action is not finite");
-  if (a != std::floor(a) || a < 0.0f || a >= TigerDoor::kNumActions)
-    throw InvalidInput("tiger_door: action must be an integer in 0..3, got " + std::to_string(a));
-  return static_cast<int>(a);
-}
-
-// The index of the single entry > 0.5 of v[begin, begin + n) (entries must be 0 or 1), or -1
-// if the block is all zeros; throws InvalidInput for anything else.
-int decode_one_hot(const Vec& v, int begin, int n, const char* what) {
-  int hot = -1;
-  for (int i = 0; i < n; ++i) {
-    const float x = v[begin + i];
-    if (x == 1.0f) {
-      if (hot >= 0) throw InvalidInput(std::string("tiger_door oracle: ") + what + " has several hot entries");
-      hot = i;
-    } else if (x != 0.0f) {
-      throw InvalidInput(std::string("tiger_door oracle: ") + what + " is not a 0/1 one-hot");
-    }
-  }
-  return hot;
-}
+static_assert(TigerDoor::kTile == grid::kTile, "Tiger Door draws with the shared tile size");
 
 }  // namespace
 
@@ -83,10 +43,7 @@ int decode_one_hot(const Vec& v, int begin, int n, const char* what) {
 
 TigerDoorConfig TigerDoorConfig::from(ConfigReader& r) {
   TigerDoorConfig c;
-  const std::string obs = r.get_enum("obs", "pixels", {"pixels", "vector"});
-  c.obs = obs == "vector" ? Obs::Vector : Obs::Pixels;
-  c.noise = r.get_double("noise", c.noise, 0.0, 1.0);
-  c.max_steps = static_cast<int>(r.get_int("max_steps", c.max_steps, 1, 10000));
+  grid::read_common_keys(r, c);
   return c;
 }
 
@@ -164,7 +121,7 @@ Observation TigerDoor::reset(uint64_t seed) {
 StepResult TigerDoor::step(const Vec& action) {
   if (!started_) throw std::logic_error("tiger_door: step() called before reset()");
   if (done_) throw std::logic_error("tiger_door: step() called after the episode ended; call reset()");
-  const int a = parse_action(action);  // throws before anything changes
+  const int a = grid::parse_discrete_action(action, kNumActions, kWho);  // throws before anything changes
 
   agent_ = move(agent_, a);
   ++steps_;
@@ -209,38 +166,18 @@ Vec TigerDoor::student_obs() {
     return v;
   }
 
-  // CHW image: plane c holds channel c of every pixel, row by row.
-  constexpr int kPlane = kPixels * kPixels;
-  Vec img(3 * kPlane);
-  for (int py = 0; py < kPixels; ++py)
-    for (int px = 0; px < kPixels; ++px) {
-      const Rgb col = cell_colour({px / kTile, py / kTile}, agent_, lit_, goal_);
-      const int i = py * kPixels + px;
-      img[i] = col.r;
-      img[kPlane + i] = col.g;
-      img[2 * kPlane + i] = col.b;
-    }
-  if (cfg_.noise > 0.0) {
-    std::vector<double> z(img.size());
-    fill_standard_normal(rng_, z);
-    for (size_t i = 0; i < img.size(); ++i)
-      img[i] = static_cast<float>(std::clamp(img[i] + cfg_.noise * z[i], 0.0, 1.0));
-  }
+  return picture().to_chw(cfg_.noise, rng_);
+}
+
+grid::TileImage TigerDoor::picture() const {
+  grid::TileImage img(kSize, kSize);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) img.fill_cell(x, y, cell_colour({x, y}, agent_, lit_, goal_));
   return img;
 }
 
 void TigerDoor::render_rgb(std::vector<uint8_t>& rgb, int& width, int& height) const {
-  width = height = kPixels;
-  rgb.assign(static_cast<size_t>(3) * kPixels * kPixels, 0);
-  auto to_byte = [](float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); };
-  for (int py = 0; py < kPixels; ++py)
-    for (int px = 0; px < kPixels; ++px) {
-      const Rgb col = cell_colour({px / kTile, py / kTile}, agent_, lit_, goal_);
-      uint8_t* p = &rgb[3 * (static_cast<size_t>(py) * kPixels + px)];
-      p[0] = to_byte(col.r);
-      p[1] = to_byte(col.g);
-      p[2] = to_byte(col.b);
-    }
+  picture().to_rgb8(rgb, width, height);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -282,9 +219,8 @@ ActionDist TigerDoorOracle::act(const Vec& obs) {
                        std::to_string(obs.size()));
   for (float x : obs)
     if (!std::isfinite(x)) throw InvalidInput("tiger_door oracle: observation is not finite");
-  const int cell = decode_one_hot(obs, 0, TigerDoor::kInterior * TigerDoor::kInterior, "agent one-hot");
-  const int goal = decode_one_hot(obs, TigerDoor::kGoalOffset, 2, "goal one-hot");
-  if (cell < 0 || goal < 0) throw InvalidInput("tiger_door oracle: agent or goal one-hot is empty");
+  const int cell = grid::decode_one_hot(obs, 0, TigerDoor::kInterior * TigerDoor::kInterior, kOracle, "agent one-hot");
+  const int goal = grid::decode_one_hot(obs, TigerDoor::kGoalOffset, 2, kOracle, "goal one-hot");
   const GridCell agent{cell % TigerDoor::kInterior + 1, cell / TigerDoor::kInterior + 1};
   if (TigerDoor::is_wall(agent)) throw InvalidInput("tiger_door oracle: agent inside a wall");
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tgrl_core/config.hpp"
 #include "tgrl_core/types.hpp"
 
 namespace tgrl::envs::grid {
@@ -57,6 +58,18 @@ Vec view_one_hot(const Pose& p, int view, int types, TypeAt type_at) {
       v[(row * view + col) * types + type_at(wx, wy)] = 1.0f;
     }
   return v;
+}
+
+/// Reads the `env:` keys every gridworld has into `c` (defaults: c's values): `obs`, "pixels" or
+/// "vector" (into c.obs, an enum with Pixels and Vector); `noise` in [0, 1]; `max_steps` in
+/// [1, 10000].
+template <class GridConfig>
+void read_common_keys(ConfigReader& r, GridConfig& c) {
+  using Obs = typename GridConfig::Obs;
+  const std::string def = c.obs == Obs::Vector ? "vector" : "pixels";
+  c.obs = r.get_enum("obs", def, {"pixels", "vector"}) == "vector" ? Obs::Vector : Obs::Pixels;
+  c.noise = r.get_double("noise", c.noise, 0.0, 1.0);
+  c.max_steps = static_cast<int>(r.get_int("max_steps", c.max_steps, 1, 10000));
 }
 
 /// Decodes one discrete action (a single float holding an integer in 0..n-1) or throws

@@ -15,6 +15,10 @@
 
 namespace tgrl::envs {
 
+namespace grid {
+struct TileImage;
+}
+
 /// Configuration of the `env:` section for name "tiger_door".
 struct TigerDoorConfig {
   enum class Obs { Pixels, Vector };
@@ -93,6 +97,7 @@ class TigerDoor : public Env {
  private:
   Vec teacher_obs() const;
   Vec student_obs();
+  grid::TileImage picture() const;  // the noiseless kSize x kSize map, kTile pixels a cell
   Observation observe();
 
   TigerDoorConfig cfg_;
