@@ -648,6 +648,64 @@ TEST(Training, DeferredTeacherLabelsEqualPerStepLabels) {
   EXPECT_THROW(run_episode(rec, &short_one, *actor, 7, false, r3, PolicyId::Main), EpisodeAborted);
 }
 
+namespace {
+// An env that raises EpisodeAborted (what a timed-out remote sim or teacher raises) on the step
+// calls listed in `fail_at` (counted over its life), or on every step if `always`.
+class FlakyEnv : public Env {
+ public:
+  FlakyEnv(std::unique_ptr<Env> inner, std::set<int> fail_at, bool always = false)
+      : inner_(std::move(inner)), fail_at_(std::move(fail_at)), always_(always) {}
+  std::string name() const override { return inner_->name(); }
+  ObsSpec student_obs_spec() const override { return inner_->student_obs_spec(); }
+  ObsSpec teacher_obs_spec() const override { return inner_->teacher_obs_spec(); }
+  ActionSpec action_spec() const override { return inner_->action_spec(); }
+  int max_steps() const override { return inner_->max_steps(); }
+  Observation reset(uint64_t seed) override { return inner_->reset(seed); }
+  StepResult step(const Vec& a) override {
+    if (always_ || fail_at_.count(calls_++)) throw EpisodeAborted("flaky env: lost step");
+    return inner_->step(a);
+  }
+
+ private:
+  std::unique_ptr<Env> inner_;
+  std::set<int> fail_at_;
+  bool always_;
+  int calls_ = 0;
+};
+std::unique_ptr<Env> tiny_env() {
+  YAML::Node cfg = YAML::Load("{name: tiger_door, obs: vector}");
+  return envs::make_env(ConfigReader(cfg, "env"));
+}
+}  // namespace
+
+TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
+  const auto path = write_tmp("tgrl_flaky_eval.yaml", kTinyRun);
+  auto plain = build_run_from_file(path, {}, "", nullptr);
+  RunHooks hooks;
+  hooks.eval_env = [](const Env&) { return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{1, 2, 9}); };
+  auto flaky = build_run_from_file(path, {}, "", nullptr, hooks);
+  plain.trainer->log = flaky.trainer->log = nullptr;
+  for (int i = 0; i < 2; ++i) plain.trainer->iterate(), flaky.trainer->iterate();
+  ASSERT_NE(plain.trainer->last_eval(), nullptr);
+  ASSERT_NE(flaky.trainer->last_eval(), nullptr);
+  // The same evaluation episodes and the same training: the lost ones were rerun, not skipped.
+  EXPECT_EQ(flaky.trainer->last_eval()->episodes, 2);
+  EXPECT_EQ(plain.trainer->last_eval()->success_rate, flaky.trainer->last_eval()->success_rate);
+  EXPECT_EQ(plain.trainer->last_eval()->mean_return, flaky.trainer->last_eval()->mean_return);
+  EXPECT_EQ(plain.trainer->last_eval()->mean_length, flaky.trainer->last_eval()->mean_length);
+  EXPECT_EQ(probe(*plain.trainer), probe(*flaky.trainer));
+  EXPECT_EQ(plain.trainer->dropped_episodes(), 0);
+  EXPECT_EQ(flaky.trainer->dropped_episodes(), 3);
+  // An evaluation env that never completes a step stops training after 10 tries.
+  RunHooks dead;
+  dead.eval_env = [](const Env&) { return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{}, true); };
+  auto broken = build_run_from_file(path, {}, "", nullptr, dead);
+  broken.trainer->log = nullptr;
+  broken.trainer->iterate();
+  EXPECT_THROW(broken.trainer->iterate(), EpisodeAborted);
+  EXPECT_EQ(broken.trainer->dropped_episodes(), 10);
+}
+
 // ---------------------------------------------------------------- learning smoke tests
 // Imitation of a state-dependent teacher on a toy buffer: every guided learner must learn it.
 class Smoke : public ::testing::TestWithParam<std::string> {};

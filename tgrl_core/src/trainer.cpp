@@ -334,8 +334,22 @@ EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
   std::vector<std::string> order;
   for (int64_t i = 0; i < episodes; ++i) {
     double agree = 0;
-    Episode ep = run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true,
-                             eval_rng, PolicyId::Main, &agree);
+    Episode ep;
+    for (int attempt = 0;; ++attempt) {
+      const std::mt19937_64 rng_at_start = eval_rng;
+      try {
+        ep = run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true, eval_rng,
+                         PolicyId::Main, &agree);
+        break;
+      } catch (const EpisodeAborted& e) {
+        // Lost on the way (a remote sim or teacher timed out): rerun the same episode, same seed,
+        // so the evaluation stays the one on fixed seeds. 10 in a row stop training, as in collection.
+        ++dropped_;
+        if (log) log("dropped an evaluation episode (rerunning it): " + std::string(e.what()));
+        if (attempt >= 9) throw;
+        eval_rng = rng_at_start;
+      }
+    }
     r.success_rate += ep.success;
     r.mean_return += ep.total_return();
     r.mean_length += static_cast<double>(ep.length());
