@@ -22,7 +22,7 @@ algo:
     obs_embed: 128
     mlp: [256, 256]
 train:
-  env_steps: 1000000    # the shipped weights: 150k, then --resume to 450k, then to 1M (see README)
+  env_steps: 1000000    # the shipped weights (v2): 450k, then --resume to 1M, both with updates_per_iter=500 (see README)
   episodes_per_iter: 10
   updates_per_iter: 150
   window: 1              # feed-forward: single transitions
