@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <set>
 
@@ -592,31 +594,44 @@ class DeferredTeacher : public Teacher {
   Teacher& inner_;
   size_t drop_;
 };
-// Hands the deferred teacher the privileged observations (a ROS sim sends them to the teacher node).
-class RecordingEnv : public Env {
+// Forwards everything to an inner env (borrowed or owned); the test envs below override a part.
+class ForwardingEnv : public Env {
  public:
-  RecordingEnv(Env& inner, DeferredTeacher& t) : inner_(inner), t_(t) {}
+  explicit ForwardingEnv(Env& inner) : inner_(inner) {}
+  explicit ForwardingEnv(std::unique_ptr<Env> owned) : owned_(std::move(owned)), inner_(*owned_) {}
   std::string name() const override { return inner_.name(); }
   ObsSpec student_obs_spec() const override { return inner_.student_obs_spec(); }
   ObsSpec teacher_obs_spec() const override { return inner_.teacher_obs_spec(); }
   ActionSpec action_spec() const override { return inner_.action_spec(); }
   int max_steps() const override { return inner_.max_steps(); }
+  Observation reset(uint64_t seed) override { return inner_.reset(seed); }
+  StepResult step(const Vec& a) override { return inner_.step(a); }
+  std::vector<std::pair<std::string, double>> episode_info() const override { return inner_.episode_info(); }
+  GoalSpace goal_space() const override { return inner_.goal_space(); }
+
+ private:
+  std::unique_ptr<Env> owned_;
+  Env& inner_;
+};
+// Hands the deferred teacher the privileged observations (a ROS sim sends them to the teacher node).
+class RecordingEnv : public ForwardingEnv {
+ public:
+  RecordingEnv(Env& inner, DeferredTeacher& t) : ForwardingEnv(inner), t_(t) {}
   Observation reset(uint64_t seed) override {
-    auto o = inner_.reset(seed);
+    auto o = ForwardingEnv::reset(seed);
     t_.seen_.clear();  // run_episode resets the teacher after the env
     pending_ = o.teacher;
     return o;
   }
   StepResult step(const Vec& a) override {
     t_.seen_.push_back(pending_);
-    auto r = inner_.step(a);
+    auto r = ForwardingEnv::step(a);
     pending_ = r.obs.teacher;
     if (r.terminated || r.truncated) t_.seen_.push_back(pending_);
     return r;
   }
 
  private:
-  Env& inner_;
   DeferredTeacher& t_;
   Vec pending_;
 };
@@ -650,27 +665,31 @@ TEST(Training, DeferredTeacherLabelsEqualPerStepLabels) {
 
 namespace {
 // An env that raises EpisodeAborted (what a timed-out remote sim or teacher raises) on the step
-// calls listed in `fail_at` (counted over its life), or on every step if `always`.
-class FlakyEnv : public Env {
+// calls listed in `fail_at`, or on every step if `always`. Calls are counted over its life, or
+// over every env sharing `calls` (the main env and a parallel collector); `ok` counts the steps
+// that went through.
+struct StepCount {
+  std::mutex mu;
+  int calls = 0, ok = 0;
+};
+class FlakyEnv : public ForwardingEnv {
  public:
-  FlakyEnv(std::unique_ptr<Env> inner, std::set<int> fail_at, bool always = false)
-      : inner_(std::move(inner)), fail_at_(std::move(fail_at)), always_(always) {}
-  std::string name() const override { return inner_->name(); }
-  ObsSpec student_obs_spec() const override { return inner_->student_obs_spec(); }
-  ObsSpec teacher_obs_spec() const override { return inner_->teacher_obs_spec(); }
-  ActionSpec action_spec() const override { return inner_->action_spec(); }
-  int max_steps() const override { return inner_->max_steps(); }
-  Observation reset(uint64_t seed) override { return inner_->reset(seed); }
+  FlakyEnv(std::unique_ptr<Env> inner, std::set<int> fail_at, bool always = false,
+           std::shared_ptr<StepCount> count = std::make_shared<StepCount>())
+      : ForwardingEnv(std::move(inner)), fail_at_(std::move(fail_at)), always_(always), count_(std::move(count)) {}
   StepResult step(const Vec& a) override {
-    if (always_ || fail_at_.count(calls_++)) throw EpisodeAborted("flaky env: lost step");
-    return inner_->step(a);
+    {
+      std::lock_guard<std::mutex> lk(count_->mu);
+      if (always_ || fail_at_.count(count_->calls++)) throw EpisodeAborted("flaky env: lost step");
+      ++count_->ok;
+    }
+    return ForwardingEnv::step(a);
   }
 
  private:
-  std::unique_ptr<Env> inner_;
   std::set<int> fail_at_;
   bool always_;
-  int calls_ = 0;
+  std::shared_ptr<StepCount> count_;
 };
 std::unique_ptr<Env> tiny_env() {
   YAML::Node cfg = YAML::Load("{name: tiger_door, obs: vector}");
@@ -704,6 +723,37 @@ TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
   broken.trainer->iterate();
   EXPECT_THROW(broken.trainer->iterate(), EpisodeAborted);
   EXPECT_EQ(broken.trainer->dropped_episodes(), 10);
+}
+
+TEST(Training, LostTrainingEpisodesAreDroppedAndRetried) {
+  const auto path = write_tmp("tgrl_flaky_train.yaml", kTinyRun);
+  // The first three step calls are lost (so each loses a whole attempt, at its first step), in
+  // serial collection and with a parallel collector sharing the count.
+  for (const std::string collectors : {"1", "2"}) {
+    SCOPED_TRACE("train.collectors=" + collectors);
+    auto count = std::make_shared<StepCount>();
+    auto flaky = [count](const Env&) -> std::unique_ptr<Env> {
+      return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{0, 1, 2}, false, count);
+    };
+    RunHooks hooks;
+    hooks.env = flaky;
+    if (collectors == "2") hooks.collector_env = [flaky](size_t, const Env& e) { return flaky(e); };
+    auto run = build_run_from_file(path, {"train.collectors=" + collectors}, "", nullptr, hooks);
+    run.trainer->log = nullptr;
+    run.trainer->iterate();
+    EXPECT_EQ(run.trainer->dropped_episodes(), 3);
+    EXPECT_EQ(run.trainer->episodes(), 4);  // the iteration's 4 episodes, all complete
+    EXPECT_EQ(run.trainer->env_steps(), count->ok);
+    EXPECT_EQ(count->calls, count->ok + 3);
+  }
+  // An env that never completes a step stops training after 10 tries of one episode.
+  RunHooks dead;
+  dead.env = [](const Env&) { return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{}, true); };
+  auto broken = build_run_from_file(path, {}, "", nullptr, dead);
+  broken.trainer->log = nullptr;
+  EXPECT_THROW(broken.trainer->iterate(), EpisodeAborted);
+  EXPECT_EQ(broken.trainer->dropped_episodes(), 10);
+  EXPECT_EQ(broken.trainer->env_steps(), 0);
 }
 
 // ---------------------------------------------------------------- learning smoke tests

@@ -51,6 +51,22 @@ int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.b
 constexpr uint64_t kEvalSeedBase = 1000000007ULL;   // the same evaluation episodes for every run
 constexpr uint64_t kFinalSeedBase = 2000000011ULL;
 
+// An episode lost on the way (EpisodeAborted: a remote sim or teacher timed out, a label is
+// missing) is never trained on or scored. `attempt(k)` runs try k (0, 1, ...); each loss is
+// reported to `dropped(what)` and tried again, and the 10th loss of one episode is rethrown.
+template <class Attempt, class Dropped>
+Episode retry_lost(Attempt&& attempt, Dropped&& dropped) {
+  constexpr int kTries = 10;
+  for (int k = 0;; ++k) {
+    try {
+      return attempt(k);
+    } catch (const EpisodeAborted& e) {
+      dropped(std::string(e.what()));
+      if (k + 1 >= kTries) throw;
+    }
+  }
+}
+
 // The replay settings with the env's goal space filled in when hindsight relabelling is on.
 ReplayConfig with_goals(ReplayConfig rc, const Env& env) {
   if (rc.her_ratio > 0) {
@@ -211,27 +227,24 @@ std::vector<Episode> Trainer::collect_parallel() {
     Teacher* teacher = w == 0 ? teacher_.get() : collectors_[w - 1].teacher.get();
     for (int64_t i; (i = next++) < n;) {
       uint64_t seed = jobs[i].seed;
-      for (int attempt = 0;; ++attempt) {
-        std::mt19937_64 erng(seed ^ 0xD1B54A32D192ED03ULL);  // the episode's own action RNG
-        try {
-          out[i] = run_episode(env, teacher, jobs[i].aux ? *auxs[w] : *mains[w], seed, false, erng,
-                               jobs[i].aux ? PolicyId::Aux : PolicyId::Main);
-          break;
-        } catch (const EpisodeAborted& e) {
-          std::lock_guard<std::mutex> lk(mu);
-          drops.push_back(e.what());  // dropped, never trained on; retried with a derived seed
-          if (attempt >= 9) {
-            if (!err) err = std::current_exception();
-            next = n;
-            return;
-          }
-          seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-        } catch (...) {
-          std::lock_guard<std::mutex> lk(mu);
-          if (!err) err = std::current_exception();
-          next = n;
-          return;
-        }
+      const bool aux = jobs[i].aux;
+      try {
+        out[i] = retry_lost(
+            [&](int k) {
+              if (k > 0) seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;  // a derived seed
+              std::mt19937_64 erng(seed ^ 0xD1B54A32D192ED03ULL);  // the episode's own action RNG
+              return run_episode(env, teacher, aux ? *auxs[w] : *mains[w], seed, false, erng,
+                                 aux ? PolicyId::Aux : PolicyId::Main);
+            },
+            [&](const std::string& what) {
+              std::lock_guard<std::mutex> lk(mu);
+              drops.push_back(what);
+            });
+      } catch (...) {
+        std::lock_guard<std::mutex> lk(mu);
+        if (!err) err = std::current_exception();
+        next = n;
+        return;
       }
     }
   };
@@ -255,24 +268,19 @@ bool Trainer::iterate() {
   // 1. Collect: alternate pi / pi_R by global episode count (half and half into one buffer).
   std::vector<Episode> fresh;
   evaluated_ = checkpointed_ = false;
-  int aborted_in_a_row = 0;
   if (!collectors_.empty()) fresh = collect_parallel();
   for (int64_t i = 0; collectors_.empty() && i < cfg_.episodes_per_iter && env_steps_ < cfg_.env_steps; ++i) {
     const bool aux = actor_aux_ && (episodes_ % 2 == 1);
-    const uint64_t seed = rng_();
-    Episode ep;
-    try {
-      ep = run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
-                       aux ? PolicyId::Aux : PolicyId::Main);
-    } catch (const EpisodeAborted& e) {
-      // A partial episode (e.g. a missing teacher label) is dropped, never trained on.
-      ++dropped_;
-      if (log) log(std::string("dropped an episode: ") + e.what());
-      if (++aborted_in_a_row >= 10) throw;
-      --i;
-      continue;
-    }
-    aborted_in_a_row = 0;
+    Episode ep = retry_lost(
+        [&](int) {  // each try draws a fresh seed from the trainer's RNG
+          const uint64_t seed = rng_();
+          return run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
+                             aux ? PolicyId::Aux : PolicyId::Main);
+        },
+        [&](const std::string& what) {
+          ++dropped_;
+          if (log) log("dropped an episode: " + what);
+        });
     env_steps_ += ep.length();
     ++episodes_;
     fresh.push_back(std::move(ep));
@@ -334,22 +342,19 @@ EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
   std::vector<std::string> order;
   for (int64_t i = 0; i < episodes; ++i) {
     double agree = 0;
-    Episode ep;
-    for (int attempt = 0;; ++attempt) {
-      const std::mt19937_64 rng_at_start = eval_rng;
-      try {
-        ep = run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true, eval_rng,
-                         PolicyId::Main, &agree);
-        break;
-      } catch (const EpisodeAborted& e) {
-        // Lost on the way (a remote sim or teacher timed out): rerun the same episode, same seed,
-        // so the evaluation stays the one on fixed seeds. 10 in a row stop training, as in collection.
-        ++dropped_;
-        if (log) log("dropped an evaluation episode (rerunning it): " + std::string(e.what()));
-        if (attempt >= 9) throw;
-        eval_rng = rng_at_start;
-      }
-    }
+    // A lost episode is rerun with the same seed and RNG state, so the evaluation stays the one on
+    // fixed seeds.
+    const std::mt19937_64 rng_at_start = eval_rng;
+    Episode ep = retry_lost(
+        [&](int k) {
+          if (k > 0) eval_rng = rng_at_start;
+          return run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true,
+                             eval_rng, PolicyId::Main, &agree);
+        },
+        [&](const std::string& what) {
+          ++dropped_;
+          if (log) log("dropped an evaluation episode (rerunning it): " + what);
+        });
     r.success_rate += ep.success;
     r.mean_return += ep.total_return();
     r.mean_length += static_cast<double>(ep.length());
