@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """rostest: sim_node / teacher_node topic contract on Tiger Door (vector obs, 4 actions)."""
+import copy
 import math
+import os
+import signal
 import threading
 import time
 import unittest
+import xmlrpc.client
 
 import rospy
 import rostest
@@ -11,6 +15,17 @@ from tgrl.msg import ActionDistribution, Command, EnvObservation, EnvStepResult,
 from tgrl.srv import Reset
 
 NS = "/sim0/"
+
+
+def node_pid(name):
+    """The pid of a running node, from the master and the node's own XML-RPC API."""
+    code, msg, uri = rospy.get_master().lookupNode(name)
+    if code != 1:
+        raise RuntimeError("lookupNode(%s): %s" % (name, msg))
+    code, msg, pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
+    if code != 1:
+        raise RuntimeError("getPid(%s): %s" % (name, msg))
+    return pid
 
 
 class Stream:
@@ -138,6 +153,50 @@ class Contract(unittest.TestCase):
         # After the end, commands are refused until reset.
         self.s.send(sid, [0.0])
         self.assertIsNone(self.s.wait(self.s.results, sid, timeout=0.5))
+
+    def test_stalled_teacher_labels_a_whole_full_length_episode(self):
+        # With deferred labels the learner runs up to one episode ahead of the teacher's labels, so
+        # a teacher that gets no CPU for a while (a loaded machine) must queue a whole full-length
+        # episode of observations: max_steps + 1 of them. /sim1/teacher has env.max_steps=400 (401
+        # observations); a queue shorter than that drops the oldest, the episode's first steps.
+        r = self.s.reset_srv(seed=5)
+        template = self.s.wait(self.s.priv, r.obs.step_id)
+        self.assertIsNotNone(template, "privileged observation not published")
+        n, base = 401, 10 ** 9
+        lock, labels = threading.Lock(), set()
+
+        def on_label(m):
+            with lock:
+                labels.add(m.step_id)
+        sub = rospy.Subscriber("/sim1/teacher/action", ActionDistribution, on_label, tcp_nodelay=True)
+        pub = rospy.Publisher("/sim1/privileged/observation", EnvObservation, queue_size=2 * n)
+        deadline = time.time() + 20
+        while (pub.get_num_connections() == 0 or sub.get_num_connections() == 0) and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)
+        pid = node_pid("/sim1/teacher")
+        os.kill(pid, signal.SIGSTOP)
+        try:
+            for k in range(n):
+                m = copy.deepcopy(template)
+                m.header.stamp = rospy.Time.now()
+                m.episode, m.episode_seed, m.step, m.step_id, m.done = 77, 123, k, base + k, k == n - 1
+                pub.publish(m)
+            time.sleep(1.0)  # everything sent while the teacher is stopped
+        finally:
+            os.kill(pid, signal.SIGCONT)
+        deadline = time.time() + 15
+        while time.time() < deadline:
+            with lock:
+                if len(labels) >= n:
+                    break
+            time.sleep(0.05)
+        with lock:
+            missing = sorted(set(range(base, base + n)) - labels)
+        sub.unregister()
+        pub.unregister()
+        self.assertEqual(missing, [], "%d of %d observations not labelled (steps %s...)" %
+                         (len(missing), n, [i - base for i in missing[:5]]))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 #include "tgrl_ros/node_config.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include <ros/console.h>
@@ -56,6 +57,11 @@ NodeConfig load_node_config(const ros::NodeHandle& pnh, bool env_name_suffices, 
   ROS_INFO_NAMED(logger, "config %s%s%s, overrides:%s, seed %s", c.source.c_str(), env.empty() ? "" : ", env ",
                  env.c_str(), ov.empty() ? " none" : ov.c_str(), seed >= 0 ? std::to_string(seed).c_str() : "(file)");
   return c;
+}
+
+uint32_t episode_queue_size(int max_steps) {
+  const int64_t episode = static_cast<int64_t>(max_steps < 0 ? 0 : max_steps) + 1;
+  return static_cast<uint32_t>(std::max<int64_t>(100, 2 * episode));
 }
 
 double get_poll_wait(const ros::NodeHandle& pnh, double def) {

@@ -3,6 +3,7 @@
 #include "tgrl/Command.h"
 #include "tgrl/Reset.h"
 #include "tgrl_ros/convert.hpp"
+#include "tgrl_ros/node_config.hpp"
 #include "tgrl_ros/spin.hpp"
 
 namespace tgrl_ros {
@@ -13,12 +14,18 @@ std::string id_str(uint64_t id) { return std::to_string(id); }
 }  // namespace
 
 SimLink::SimLink(const std::string& ns, const tgrl::Env& spec_env, LinkOptions opt)
-    : ns_(ns), opt_(opt), student_(spec_env.student_obs_spec()), action_(spec_env.action_spec()), nh_(ns) {
+    : ns_(ns),
+      opt_(opt),
+      student_(spec_env.student_obs_spec()),
+      action_(spec_env.action_spec()),
+      nh_(ns),
+      label_cap_(episode_queue_size(spec_env.max_steps())) {
   nh_.setCallbackQueue(&queue_);
   const auto hints = ros::TransportHints().tcpNoDelay();
   cmd_pub_ = nh_.advertise<tgrl::Command>("command", 100);
   transition_sub_ = nh_.subscribe("transition", 100, &SimLink::on_transition, this, hints);
-  if (opt_.need_teacher) label_sub_ = nh_.subscribe("teacher/action", 100, &SimLink::on_label, this, hints);
+  if (opt_.need_teacher)
+    label_sub_ = nh_.subscribe("teacher/action", static_cast<uint32_t>(label_cap_), &SimLink::on_label, this, hints);
   reset_client_ = nh_.serviceClient<tgrl::Reset>("reset", true);
 }
 
@@ -72,7 +79,7 @@ void SimLink::on_transition(const tgrl::EnvTransition::ConstPtr& m) {
 }
 void SimLink::on_label(const tgrl::ActionDistribution::ConstPtr& m) {
   if (m->step_id < (opt_.defer_labels ? episode_start_ : current_)) return;  // stale: never used
-  if (labels_.size() < 1000) labels_[m->step_id] = m;
+  if (labels_.size() < label_cap_) labels_[m->step_id] = m;
 }
 
 tgrl::Observation SimLink::reset(uint64_t seed) {

@@ -40,7 +40,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   auto_seed_ = static_cast<uint64_t>(seed < 0 ? 0 : seed);
 
   obs_pub_ = nh_.advertise<tgrl::EnvObservation>("observation", 100);
-  priv_pub_ = nh_.advertise<tgrl::EnvObservation>("privileged/observation", 100);
+  priv_pub_ = nh_.advertise<tgrl::EnvObservation>("privileged/observation", episode_queue_size(env_->max_steps()));
   result_pub_ = nh_.advertise<tgrl::EnvStepResult>("step_result", 100);
   transition_pub_ = nh_.advertise<tgrl::EnvTransition>("transition", 100);
   cmd_sub_ = nh_.subscribe("command", 100, &SimNode::on_command, this, ros::TransportHints().tcpNoDelay());

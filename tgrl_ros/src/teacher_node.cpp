@@ -17,11 +17,12 @@ TeacherNode::TeacherNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   env_ = tgrl::envs::make_env(top.child("env"));
   teacher_ = tgrl::envs::make_teacher(*env_, top.child("teacher"));
   spec_ = env_->teacher_obs_spec();
-  pub_ = nh_.advertise<tgrl::ActionDistribution>("teacher/action", 100);
-  sub_ = nh_.subscribe("privileged/observation", 100, &TeacherNode::on_observation, this,
+  const uint32_t queue = episode_queue_size(env_->max_steps());
+  pub_ = nh_.advertise<tgrl::ActionDistribution>("teacher/action", queue);
+  sub_ = nh_.subscribe("privileged/observation", queue, &TeacherNode::on_observation, this,
                        ros::TransportHints().tcpNoDelay());
-  ROS_INFO_NAMED(kLog, "teacher for %s ready (privileged obs %ld values)", env_->name().c_str(),
-                 static_cast<long>(spec_.size()));
+  ROS_INFO_NAMED(kLog, "teacher for %s ready (privileged obs %ld values, queues %u)", env_->name().c_str(),
+                 static_cast<long>(spec_.size()), queue);
 }
 
 void TeacherNode::on_observation(const tgrl::EnvObservation::ConstPtr& msg) {

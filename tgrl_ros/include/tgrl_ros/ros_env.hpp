@@ -85,6 +85,7 @@ class SimLink {
   ros::ServiceClient reset_client_;
   std::map<uint64_t, tgrl::EnvTransition::ConstPtr> transitions_;  // by result.step_id
   std::map<uint64_t, tgrl::ActionDistribution::ConstPtr> labels_;
+  size_t label_cap_;  // the label queue's depth (node_config.hpp: two full-length episodes)
   uint64_t current_ = 0;
   uint64_t episode_start_ = 0;  // the reset observation's step id (labels are kept from here)
   bool active_ = false;
