@@ -665,8 +665,8 @@ TEST(Training, DeferredTeacherLabelsEqualPerStepLabels) {
 
 namespace {
 // An env that raises EpisodeAborted (what a timed-out remote sim or teacher raises) on the step
-// calls listed in `fail_at`, or on every step if `always`. Calls are counted over its life, or
-// over every env sharing `calls` (the main env and a parallel collector); `ok` counts the steps
+// calls listed in `fail_at`, or on every step if `always`. Calls are counted in `count`, which
+// several envs may share (the main env and a parallel collector); `count->ok` counts the steps
 // that went through.
 struct StepCount {
   std::mutex mu;
