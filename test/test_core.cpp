@@ -273,6 +273,41 @@ TEST(ReplayBuffer, PerEpisodeWindowsWeighShortEpisodesEqually) {
   EXPECT_NEAR(weight_sum / 200, 52.5, 4.0);
 }
 
+// Proposition 3 sums w_i gamma^t_i (A_aux - A_main) over the batch, so the weights must make
+// sum_i w_i x_i unbiased for E_episode[sum_t x_t] for a per-step x that varies with t, in particular
+// one concentrated on the first steps, where windows rarely reach. With one weight per window (the
+// weighting before this test) the estimate for step 0 came out 0.12 (windows over steps) and 0.54
+// (windows per episode) instead of 1 (a Python simulation of that weighting, 4000 draws).
+TEST(ReplayBuffer, WindowWeightsAreUnbiasedForEveryStep) {
+  for (bool per_episode : {false, true}) {
+    ReplayConfig cfg;
+    cfg.window = 10;
+    cfg.window_per_episode = per_episode;
+    ReplayBuffer buf(2, 1, 3, cfg);
+    buf.add(make_episode(100, 1, false));
+    buf.add(make_episode(7, 2, true));
+    std::mt19937_64 rng(3);
+    const int draws = 4000;
+    double first = 0, late = 0, index = 0;
+    for (int r = 0; r < draws; ++r) {
+      SequenceBatch b = buf.sample(8, 0.9, rng);
+      for (int64_t i = 0; i < b.num_transitions(); ++i) {
+        const float o = b.obs[b.cur[i] * 2];
+        const double t = o >= 2000 ? o - 2000 : o - 1000;
+        first += b.weight[i] * (t == 0);
+        late += b.weight[i] * (t == 50);
+        index += b.weight[i] * t;
+      }
+    }
+    SCOPED_TRACE(per_episode ? "windows per episode" : "windows over steps");
+    // Per episode: step 0 occurs once in each episode, step 50 in one of the two, and
+    // sum_t t = (4950 + 21) / 2 on average.
+    EXPECT_NEAR(first / draws, 1.0, 0.15);
+    EXPECT_NEAR(late / draws, 0.5, 0.1);
+    EXPECT_NEAR(index / draws / 2485.5, 1.0, 0.05);
+  }
+}
+
 TEST(ReplayBuffer, RefusesMalformedEpisodesAndEvictsOldest) {
   ReplayBuffer buf(2, 1, 3, {10, 0});
   Episode bad = make_episode(3, 1, true);

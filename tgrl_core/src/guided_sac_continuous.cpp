@@ -347,7 +347,7 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   optimize(*nets_.opt_q, critic_loss, nets_.q_params, cfg_.grad_clip);
 
   // ---- Proposition 3 on this batch (task-only heads; V from sampled actions)
-  double diff = 0, ndiff = 0;
+  double diff = 0, ndiff = 0, pd[4] = {0, 0, 0, 0};
   if (control_.wants_buffer_estimate()) {
     torch::NoGradGuard ng;
     auto v_m = twin(q_pi, 1), v_a = twin(q_aux, 2);
@@ -369,6 +369,14 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
     diff = performance_difference(M, b.weight.data(), b.gamma_t.data(), adv_m.data_ptr<float>(),
                                   adv_a.data_ptr<float>());
     ndiff = control_.on_batch_estimate(diff, y_rm.std().item<double>());
+    // Diagnostics: diff = (pd_aux_on_main + pd_aux_on_aux) - (pd_main_on_main + pd_main_on_aux),
+    // the weighted sums of gamma^t A_p split by the policy that collected the step.
+    auto wg = to_tensor(b.weight, {M}) * to_tensor(b.gamma_t, {M});
+    auto by_aux = (torch::tensor(b.policy, torch::kLong) == static_cast<int64_t>(PolicyId::Aux)).to(torch::kFloat);
+    pd[0] = (wg * adv_m * (1 - by_aux)).sum().item<double>();
+    pd[1] = (wg * adv_m * by_aux).sum().item<double>();
+    pd[2] = (wg * adv_a * (1 - by_aux)).sum().item<double>();
+    pd[3] = (wg * adv_a * by_aux).sum().item<double>();
   }
 
   // ---- targets
@@ -382,6 +390,12 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   st.emplace_back("entropy", -logp_c.mean().item<double>());
   st.emplace_back("diff", diff);
   st.emplace_back("diff_norm", ndiff);
+  if (control_.wants_buffer_estimate()) {
+    st.emplace_back("pd_main_on_main", pd[0]);
+    st.emplace_back("pd_main_on_aux", pd[1]);
+    st.emplace_back("pd_aux_on_main", pd[2]);
+    st.emplace_back("pd_aux_on_aux", pd[3]);
+  }
   st.emplace_back("imitation", imit.defined() ? imit.mean().item<double>() : 0.0);
   st.emplace_back("policy_std", sp.log_std.exp().mean().item<double>());
   return st;

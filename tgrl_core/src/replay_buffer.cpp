@@ -56,51 +56,64 @@ void ReplayBuffer::add(Episode ep) {
 SequenceBatch ReplayBuffer::sample(int64_t batch, double gamma, std::mt19937_64& rng) const {
   if (episodes_.empty()) throw std::logic_error("ReplayBuffer::sample on an empty buffer");
   std::vector<std::array<int64_t, 3>> seqs;
-  std::vector<double> weights;
+  // Estimator weights per step (Proposition 3 needs sum_i w_i x_i to estimate E_episode[sum_t x_t]
+  // for every per-step quantity x_t, not only for a constant): w = 1 / (B * P(step t of episode e is
+  // in one draw) * number of episodes). A window covers step t only if it starts in
+  // [t - window + 1, t], so the first steps of an episode, where gamma^t is largest, are drawn less
+  // often than the middle ones and weigh more.
+  std::vector<std::vector<double>> weights;
   // Hindsight goals ("future"): drawn after the sequences, and only when on, so runs without HER
   // consume the RNG exactly as before.
   auto pack_relabelled = [&]() {
-    if (cfg_.her_ratio <= 0) return pack(seqs, gamma, weights);
     std::vector<int64_t> goal_from(seqs.size(), -1);
-    std::bernoulli_distribution relabel(cfg_.her_ratio);
-    for (size_t i = 0; i < seqs.size(); ++i) {
-      if (!relabel(rng)) continue;
-      const int64_t L = episodes_[seqs[i][0]].length();
-      goal_from[i] = std::uniform_int_distribution<int64_t>(seqs[i][1] + 1, L)(rng);
+    if (cfg_.her_ratio > 0) {
+      std::bernoulli_distribution relabel(cfg_.her_ratio);
+      for (size_t i = 0; i < seqs.size(); ++i) {
+        if (!relabel(rng)) continue;
+        const int64_t L = episodes_[seqs[i][0]].length();
+        goal_from[i] = std::uniform_int_distribution<int64_t>(seqs[i][1] + 1, L)(rng);
+      }
     }
-    return pack(seqs, gamma, weights, goal_from);
+    return pack_weighted(seqs, gamma, weights, goal_from);
   };
   seqs.reserve(batch);
   const double B = static_cast<double>(batch);
   if (cfg_.window <= 0 || cfg_.window_per_episode) {
-    // Episodes uniformly; a window (if any) uniformly within the episode. Weight L/(n B) makes
-    // sum_i w_i x_i an unbiased estimate of E_episode[sum_t x_t].
+    // Episodes uniformly; a window (if any) uniformly within the episode: one of L - n + 1 starts,
+    // of which c_t = min(t, L - n) - max(0, t - n + 1) + 1 cover step t.
     std::uniform_int_distribution<int64_t> pick(0, num_episodes() - 1);
     for (int64_t b = 0; b < batch; ++b) {
       const int64_t e = pick(rng), L = episodes_[e].length();
       const int64_t n = cfg_.window > 0 ? std::min(cfg_.window, L) : L;
       const int64_t start = n < L ? std::uniform_int_distribution<int64_t>(0, L - n)(rng) : 0;
       seqs.push_back({e, start, n});
-      weights.push_back(static_cast<double>(L) / (static_cast<double>(n) * B));
+      std::vector<double> w(n);
+      for (int64_t k = 0; k < n; ++k) {
+        const int64_t t = start + k, cover = std::min(t, L - n) - std::max<int64_t>(0, t - n + 1) + 1;
+        w[k] = static_cast<double>(L - n + 1) / (static_cast<double>(cover) * B);
+      }
+      weights.push_back(std::move(w));
     }
     return pack_relabelled();
   }
-  // Windows start at a step drawn uniformly over all stored steps.
+  // Windows start at a step drawn uniformly over all stored steps (and stop at the episode's end):
+  // c_t = min(t + 1, window) of the stored steps start a window that covers step t.
   std::vector<int64_t> cum(episodes_.size());
   int64_t acc = 0;
   for (size_t i = 0; i < episodes_.size(); ++i) cum[i] = (acc += episodes_[i].length());
   std::uniform_int_distribution<int64_t> pick(0, acc - 1);
-  int64_t total = 0;
+  const double mean_len = static_cast<double>(acc) / static_cast<double>(episodes_.size());
   for (int64_t b = 0; b < batch; ++b) {
     const int64_t g = pick(rng);
     const int64_t e = std::upper_bound(cum.begin(), cum.end(), g) - cum.begin();
     const int64_t start = g - (cum[e] - episodes_[e].length());
     const int64_t n = std::min(cfg_.window, episodes_[e].length() - start);
     seqs.push_back({e, start, n});
-    total += n;
+    std::vector<double> w(n);
+    for (int64_t k = 0; k < n; ++k)
+      w[k] = mean_len / (static_cast<double>(std::min(start + k + 1, cfg_.window)) * B);
+    weights.push_back(std::move(w));
   }
-  const double mean_len = static_cast<double>(acc) / static_cast<double>(episodes_.size());
-  weights.assign(seqs.size(), mean_len / static_cast<double>(total));
   return pack_relabelled();
 }
 
@@ -109,17 +122,29 @@ SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs
   return pack(seqs, gamma, weights, std::vector<int64_t>(seqs.size(), -1));
 }
 
-SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs_in, double gamma,
-                                 const std::vector<double>& weights_in,
-                                 const std::vector<int64_t>& goal_from_in) const {
+SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
+                                 const std::vector<double>& weights, const std::vector<int64_t>& goal_from) const {
+  if (weights.size() != seqs.size()) throw std::invalid_argument("pack: one weight per sequence");
+  std::vector<std::vector<double>> per_step;
+  for (size_t i = 0; i < seqs.size(); ++i)
+    per_step.emplace_back(static_cast<size_t>(std::max<int64_t>(0, seqs[i][2])), weights[i]);
+  return pack_weighted(seqs, gamma, per_step, goal_from);
+}
+
+SequenceBatch ReplayBuffer::pack_weighted(const std::vector<std::array<int64_t, 3>>& seqs_in, double gamma,
+                                          const std::vector<std::vector<double>>& weights_in,
+                                          const std::vector<int64_t>& goal_from_in) const {
   if (weights_in.size() != seqs_in.size() || goal_from_in.size() != seqs_in.size())
-    throw std::invalid_argument("pack: one weight and one goal index per sequence");
+    throw std::invalid_argument("pack: one weight list and one goal index per sequence");
+  for (size_t i = 0; i < seqs_in.size(); ++i)
+    if (static_cast<int64_t>(weights_in[i].size()) != seqs_in[i][2])
+      throw std::invalid_argument("pack: one weight per step of each sequence");
   // Longest first, as PackedSequence requires; ties keep sampling order (stable, deterministic).
   std::vector<size_t> order(seqs_in.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return seqs_in[a][2] > seqs_in[b][2]; });
   std::vector<std::array<int64_t, 3>> seqs;
-  std::vector<double> weights;
+  std::vector<std::vector<double>> weights;
   std::vector<int64_t> goal_from;
   for (size_t i : order) {
     seqs.push_back(seqs_in[i]), weights.push_back(weights_in[i]), goal_from.push_back(goal_from_in[i]);
@@ -186,7 +211,7 @@ SequenceBatch ReplayBuffer::pack(const std::vector<std::array<int64_t, 3>>& seqs
       out.reward.push_back(static_cast<float>(r));
       out.done.push_back((ep.terminated && t == ep.length() - 1) ? 1.f : 0.f);
       out.gamma_t.push_back(static_cast<float>(std::pow(gamma, static_cast<double>(t))));
-      out.weight.push_back(static_cast<float>(weights[b]));
+      out.weight.push_back(static_cast<float>(weights[b][k]));
       out.policy.push_back(static_cast<int64_t>(ep.policy));
     }
   }

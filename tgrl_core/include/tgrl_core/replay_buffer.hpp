@@ -51,7 +51,8 @@ struct SequenceBatch {
   Vec reward;                 // M
   Vec done;                   // M: 1 where h_{t+1} is terminal (no bootstrap)
   Vec gamma_t;                // M: gamma^t, t the step index within the episode
-  Vec weight;                 // M: estimator weights: sum_i weight_i x_i estimates E_episode[sum_t x_t]
+  Vec weight;                 // M: estimator weights: sum_i weight_i x_i is an unbiased estimate of
+                              //    E_episode[sum_t x_t] for any per-step x (inverse inclusion probability)
   std::vector<int64_t> policy;  // M: PolicyId of the collecting policy
   int64_t num_positions() const { return static_cast<int64_t>(has_prev.size()); }
   int64_t num_transitions() const { return static_cast<int64_t>(reward.size()); }
@@ -94,6 +95,10 @@ class ReplayBuffer {
   void load(std::istream& is);
 
  private:
+  /// pack() with a weight for each step of each sequence (`weights[i][k]`: step k of sequence i).
+  SequenceBatch pack_weighted(const std::vector<std::array<int64_t, 3>>& seqs, double gamma,
+                              const std::vector<std::vector<double>>& weights,
+                              const std::vector<int64_t>& goal_from) const;
   int64_t obs_size_, action_size_, dist_size_;
   ReplayConfig cfg_;
   std::deque<Episode> episodes_;
