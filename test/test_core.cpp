@@ -251,13 +251,21 @@ TEST(ReplayBuffer, WindowsKeepPreviousActionAndTrueTimestep) {
   }
 }
 
-TEST(ReplayBuffer, PerEpisodeWindowsWeighShortEpisodesEqually) {
+namespace {
+// A buffer of 10-step windows over a 100-step episode (tag 1) and a short one (tag 2).
+ReplayBuffer long_and_short(bool per_episode, int64_t short_length) {
   ReplayConfig cfg;
   cfg.window = 10;
-  cfg.window_per_episode = true;
+  cfg.window_per_episode = per_episode;
   ReplayBuffer buf(2, 1, 3, cfg);
   buf.add(make_episode(100, 1, false));
-  buf.add(make_episode(5, 2, true));
+  buf.add(make_episode(short_length, 2, true));
+  return buf;
+}
+}  // namespace
+
+TEST(ReplayBuffer, PerEpisodeWindowsWeighShortEpisodesEqually) {
+  ReplayBuffer buf = long_and_short(true, 5);
   std::mt19937_64 rng(2);
   int64_t short_seqs = 0, seqs = 0;
   double weight_sum = 0;
@@ -280,12 +288,7 @@ TEST(ReplayBuffer, PerEpisodeWindowsWeighShortEpisodesEqually) {
 // (windows per episode) instead of 1 (a Python simulation of that weighting, 4000 draws).
 TEST(ReplayBuffer, WindowWeightsAreUnbiasedForEveryStep) {
   for (bool per_episode : {false, true}) {
-    ReplayConfig cfg;
-    cfg.window = 10;
-    cfg.window_per_episode = per_episode;
-    ReplayBuffer buf(2, 1, 3, cfg);
-    buf.add(make_episode(100, 1, false));
-    buf.add(make_episode(7, 2, true));
+    ReplayBuffer buf = long_and_short(per_episode, 7);
     std::mt19937_64 rng(3);
     const int draws = 4000;
     double first = 0, late = 0, index = 0;
