@@ -17,7 +17,11 @@ algo:
   alpha: 3.0
   lambda_init: 9.0
   mu: 3.0e-3
-  estimator: buffer
+  # Monte-Carlo (the authors' prototype's estimator): J_R(pi) - J_R(pi_R) from the returns of the
+  # iteration's own pi and pi_R episodes. On the hand, Proposition 3 on replay batches
+  # (`buffer`, the gridworlds' estimator) said pi_R was ahead at every evaluation row of every run
+  # while the collected returns said pi was (README, Shadow Hand: "the estimator"), and lambda rose.
+  estimator: monte_carlo
   gamma: 0.9
   tau: 0.005
   lr: 3.0e-4
