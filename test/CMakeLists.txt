@@ -47,6 +47,14 @@ add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_r
 add_test(NAME reproduce_ci COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reproduce ci
   --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_ci --clean --jobs 2 --bin $<TARGET_FILE:tgrl_train> --require-all)
 
+# --dry-run lists only what --filter selects, and a bad regex is refused.
+add_test(NAME reproduce_dry_run_filter COMMAND bash -c
+  "set -e; r=${PROJECT_SOURCE_DIR}/scripts/reproduce; \
+   n=$(/usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter 'lava_crossing/(tgrl|tsl)/s0' | grep -c '^lava_crossing '); \
+   test $n -eq 2; \
+   /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter 'lava_crossing/(tgrl|tsl)/s0' | tail -n 1 | grep -q '^2 runs of '; \
+   ! /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter '(' 2>err.txt; grep -q -- '--filter' err.txt")
+
 # tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
 # value is refused with the key named.
 add_test(NAME teacher_eval_tool COMMAND bash -c
