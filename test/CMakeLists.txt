@@ -50,9 +50,9 @@ add_test(NAME reproduce_ci COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/script
 # --dry-run lists only what --filter selects, and a bad regex is refused.
 add_test(NAME reproduce_dry_run_filter COMMAND bash -c
   "set -e; r=${PROJECT_SOURCE_DIR}/scripts/reproduce; \
-   n=$(/usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter 'lava_crossing/(tgrl|tsl)/s0' | grep -c '^lava_crossing '); \
-   test $n -eq 2; \
-   /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter 'lava_crossing/(tgrl|tsl)/s0' | tail -n 1 | grep -q '^2 runs of '; \
+   /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter 'lava_crossing/(tgrl|tsl)/s0' > dry.txt; \
+   test $(grep -c '^lava_crossing ' dry.txt) -eq 2; \
+   tail -n 1 dry.txt | grep -q '^2 runs of '; \
    ! /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter '(' 2>err.txt; grep -q -- '--filter' err.txt")
 
 # tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
