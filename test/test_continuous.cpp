@@ -405,3 +405,50 @@ TEST(ContinuousSac, ConfigIsValidated) {
   no_bounds.low.clear();
   EXPECT_THROW(make(algo_yaml("name: rl"), 0, no_bounds), ConfigError);
 }
+
+TEST(ContinuousSac, InitPolicyStartsTheActorsAndTheWarmupHoldsThem) {
+  set_compute_threads(1);
+  const auto path = (fs::temp_directory_path() / "tgrl_init_policy.pt").string();
+  auto src = make(algo_yaml("name: rl"), 2);
+  std::mt19937_64 rng(4);
+  ReplayBuffer buf = toy_buffer(rng);
+  for (int u = 0; u < 10; ++u) src->update(buf.sample(4, 0.9, rng));
+  src->save_policy(path);
+  auto det = [](Algorithm& a, PolicyId p) {
+    auto actor = a.make_actor(p);
+    std::mt19937_64 r(0);
+    Vec out;
+    for (int t = 0; t < 4; ++t)  // recurrent: compare a few steps of one episode
+      for (float x : actor->act({0.3f * t - 0.4f, 0.2f - 0.1f * t}, true, r)) out.push_back(x);
+    return out;
+  };
+  const Vec want = det(*src, PolicyId::Main);
+  auto b = make(algo_yaml("name: tgrl, init_policy: '" + path + "', actor_warmup_updates: 3"), 7);
+  EXPECT_EQ(det(*b, PolicyId::Main), want);
+  EXPECT_EQ(det(*b, PolicyId::Aux), want);  // pi_R starts from the same weights
+  for (int u = 0; u < 3; ++u) b->update(buf.sample(4, 0.9, rng));
+  EXPECT_EQ(det(*b, PolicyId::Main), want) << "the actors moved during the critic warm-up";
+  b->update(buf.sample(4, 0.9, rng));
+  EXPECT_NE(det(*b, PolicyId::Main), want) << "the actors did not move after the warm-up";
+  EXPECT_NE(det(*b, PolicyId::Aux), want);
+  // without init_policy the same seed starts elsewhere
+  EXPECT_NE(det(*make(algo_yaml("name: tgrl"), 7), PolicyId::Main), want);
+
+  auto msg = [](const std::string& y) -> std::string {
+    try {
+      make(y);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string p = "init_policy: '" + path + "'";
+  EXPECT_NE(msg(algo_yaml("name: rl, init_policy: /nonexistent/policy.pt")).find("does not exist"), std::string::npos);
+  const std::string other_net = msg("{name: rl, " + p + ", net: {lstm: 16, obs_embed: 16, action_embed: 8, mlp: [32]}}");
+  EXPECT_NE(other_net.find("init_policy"), std::string::npos) << other_net;
+  EXPECT_NE(other_net.find("network"), std::string::npos) << other_net;
+  EXPECT_NE(msg(algo_yaml("name: rl, " + p + ", log_std_max: 1")).find("log_std"), std::string::npos);
+  EXPECT_NE(msg(algo_yaml("name: tsl, loss: supervised, actor_warmup_updates: 5")).find("supervised"),
+            std::string::npos);
+  EXPECT_NE(msg(algo_yaml("name: rl, actor_warmup_updates: -1")), "");
+}

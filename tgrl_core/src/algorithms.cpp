@@ -18,6 +18,8 @@ std::unique_ptr<Algorithm> make_guided(const std::string& name, const AlgorithmC
     return std::make_unique<GuidedSacContinuous>(name, ctx, cfg, g);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(r.where("name") + ": '" + name + "': " + e.what());
+  } catch (const InitPolicyError& e) {
+    throw ConfigError(r.where("init_policy") + ": " + e.what());
   }
 }
 

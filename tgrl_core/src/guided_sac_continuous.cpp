@@ -44,6 +44,8 @@ ContinuousSacConfig ContinuousSacConfig::from(ConfigReader& r) {
   c.ce_mean = r.get_enum("ce_reduce", "mean", {"mean", "sum"}) == "mean";
   c.estimator_samples = r.get_int("estimator_samples", c.estimator_samples, 1, 256);
   c.independent_twins = r.get_enum("critic_heads", "independent", {"independent", "shared"}) == "independent";
+  c.init_policy = r.get_string("init_policy", "");
+  c.actor_warmup_updates = r.get_int("actor_warmup_updates", 0, 0, int64_t{1} << 40);
   return c;
 }
 
@@ -198,6 +200,43 @@ GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContex
       gen_(at::detail::createCPUGenerator(ctx.seed)), control_(g) {
   torch::manual_seed(ctx.seed);
   nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_, cfg.independent_twins ? 2 : 1);
+  if (cfg.actor_warmup_updates > 0 && g_.kind == Guidance::Kind::TslSupervised)
+    throw std::invalid_argument("actor_warmup_updates needs critics; supervised TSL has none");
+  if (!cfg.init_policy.empty()) load_init_policy(cfg.init_policy);
+}
+
+void GuidedSacContinuous::load_init_policy(const std::string& path) {
+  auto fail = [&](const std::string& what) { return InitPolicyError("policy file '" + path + "': " + what); };
+  ActorFile m;
+  SeqNet src = [&] {
+    try {
+      return load_actor_file(path, m);
+    } catch (const std::runtime_error& e) {
+      throw InitPolicyError(e.what());
+    }
+  }();
+  if (m.obs.shape != ctx_.obs.shape) throw fail("saved for another observation shape");
+  if (m.action.n != n_ || m.action.low != ctx_.action.low || m.action.high != ctx_.action.high)
+    throw fail("saved for another action space");
+  const NetConfig& a = m.net;
+  const NetConfig& b = cfg_.net;
+  if (a.recurrent != b.recurrent || a.obs_embed != b.obs_embed || a.action_embed != b.action_embed || a.mlp != b.mlp ||
+      (a.recurrent && a.lstm != b.lstm))
+    throw fail("its network (net: recurrent, lstm, obs_embed, action_embed, mlp) differs from this config's");
+  if (m.log_std_min != cfg_.log_std_min || m.log_std_max != cfg_.log_std_max)
+    throw fail("its log_std bounds differ from this config's log_std_min / log_std_max");
+  torch::NoGradGuard ng;
+  auto from = src->named_parameters(true);
+  for (SeqNet* dst : {&nets_.pi, &nets_.pi_aux}) {
+    if (!*dst) continue;
+    auto to = (*dst)->named_parameters(true);
+    if (to.size() != from.size()) throw fail("parameter count differs");
+    for (auto& kv : from) {
+      auto* p = to.find(kv.key());
+      if (!p || !p->sizes().equals(kv.value().sizes())) throw fail("parameter '" + kv.key() + "' differs");
+      p->copy_(kv.value());
+    }
+  }
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {
@@ -334,14 +373,16 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
     q_i_sa = nets_.q_i->head_with(f_i, act);
     for (int64_t h = 0; h < 2; ++h) critic_loss = critic_loss + torch::mse_loss(q_i_sa.select(1, h), y_i);
   }
-  nets_.opt_pi->zero_grad();
-  actor_loss.backward();
-  if (cfg_.grad_clip > 0) {
-    torch::nn::utils::clip_grad_norm_(nets_.pi->parameters(), cfg_.grad_clip);
-    if (g_.has_aux()) torch::nn::utils::clip_grad_norm_(nets_.pi_aux->parameters(), cfg_.grad_clip);
+  if (updates_ >= cfg_.actor_warmup_updates) {  // during the warm-up only the critics learn
+    nets_.opt_pi->zero_grad();
+    actor_loss.backward();
+    if (cfg_.grad_clip > 0) {
+      torch::nn::utils::clip_grad_norm_(nets_.pi->parameters(), cfg_.grad_clip);
+      if (g_.has_aux()) torch::nn::utils::clip_grad_norm_(nets_.pi_aux->parameters(), cfg_.grad_clip);
+    }
+    nets_.opt_pi->step();
+    if (g_.has_aux()) nets_.opt_aux->step();
   }
-  nets_.opt_pi->step();
-  if (g_.has_aux()) nets_.opt_aux->step();
 
   // ---- critics
   optimize(*nets_.opt_q, critic_loss, nets_.q_params, cfg_.grad_clip);

@@ -46,6 +46,12 @@ struct ContinuousSacConfig : SacCommonConfig {
   /// puts all twins on one MLP (its last layer only differs), which let the actor exploit
   /// overestimation on the 20-D hand actions.
   bool independent_twins = true;
+  /// init_policy: a policy.pt written by save_policy whose weights start the actor (and pi_R),
+  /// e.g. to continue a teacher at a harder goal range. Only the actor: critics, optimizers and the
+  /// buffer start fresh, so actor_warmup_updates (critic-only updates before the actors move) lets
+  /// the new critics fit the loaded policy before it follows their gradients.
+  std::string init_policy;
+  int64_t actor_warmup_updates = 0;
   /// The paper's Shadow Hand settings: entropy 0.01, no random actions, soft values (SAC), LSTM 128,
   /// observation embedding 128, action embedding 16, MLP [512, 256, 128].
   ContinuousSacConfig();
@@ -93,6 +99,11 @@ void save_actor_file(const std::string& path, SeqNet& net, const ActorFile& meta
 /// Throws std::runtime_error naming the path for a missing, corrupt or foreign file.
 SeqNet load_actor_file(const std::string& path, ActorFile& meta);
 
+/// A bad `init_policy` file (missing, corrupt, or built for another observation, action or network).
+struct InitPolicyError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class GuidedSacContinuous : public Algorithm {
  public:
   GuidedSacContinuous(std::string name, const AlgorithmContext& ctx, ContinuousSacConfig cfg, Guidance g);
@@ -114,6 +125,7 @@ class GuidedSacContinuous : public Algorithm {
     torch::Tensor mu, log_std, x, logp;  // [N, n] x3, [N]
   };
   Sample sample(SeqNet& net, const PackedInput& in);
+  void load_init_policy(const std::string& path);  // throws InitPolicyError
   PackedInput to_input(const SequenceBatch& b) const;
   std::string name_;
   AlgorithmContext ctx_;
