@@ -10,6 +10,8 @@ add_library(tgrl_core_base STATIC
 target_include_directories(tgrl_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tgrl_core_base PUBLIC yaml-cpp Eigen3::Eigen)
 target_compile_options(tgrl_core_base PRIVATE -Wall -Wextra)
+# resolve_data_path: shipped weights named by a relative path are found from any working directory
+target_compile_definitions(tgrl_core_base PRIVATE TGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(tgrl_core STATIC
   src/networks.cpp

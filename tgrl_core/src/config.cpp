@@ -1,5 +1,6 @@
 #include "tgrl_core/config.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 namespace tgrl {
@@ -17,6 +18,16 @@ std::string scalar_or_kind(const YAML::Node& n) {
   return "nothing";
 }
 }  // namespace
+
+std::string resolve_data_path(const std::string& p) {
+  namespace fs = std::filesystem;
+  if (p.empty() || fs::path(p).is_absolute() || fs::exists(p)) return p;
+#ifdef TGRL_SOURCE_DIR
+  const fs::path in_tree = fs::path(TGRL_SOURCE_DIR) / p;
+  if (fs::exists(in_tree)) return in_tree.string();
+#endif
+  return p;
+}
 
 YAML::Node load_yaml_file(const std::string& path) {
   try {

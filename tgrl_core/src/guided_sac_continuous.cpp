@@ -202,7 +202,7 @@ GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContex
   nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_, cfg.independent_twins ? 2 : 1);
   if (cfg.actor_warmup_updates > 0 && g_.kind == Guidance::Kind::TslSupervised)
     throw std::invalid_argument("actor_warmup_updates needs critics; supervised TSL has none");
-  if (!cfg.init_policy.empty()) load_init_policy(cfg.init_policy);
+  if (!cfg.init_policy.empty()) load_init_policy(resolve_data_path(cfg.init_policy));
 }
 
 void GuidedSacContinuous::load_init_policy(const std::string& path) {

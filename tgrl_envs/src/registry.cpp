@@ -1,8 +1,6 @@
 // The one list of environments and teachers. Adding one is a factory line here.
 #include "tgrl_envs/registry.hpp"
 
-#include <filesystem>
-
 #include "tgrl_core/policy_teacher.hpp"
 
 #include "tgrl_envs/hand_pen.hpp"
@@ -11,20 +9,6 @@
 #include "tgrl_envs/tiger_door.hpp"
 
 namespace tgrl::envs {
-
-namespace {
-// A relative teacher file is looked up from the working directory, then from the source tree
-// (so shipped weights work from anywhere).
-std::string resolve_data_path(const std::string& p) {
-  namespace fs = std::filesystem;
-  if (p.empty() || fs::path(p).is_absolute() || fs::exists(p)) return p;
-#ifdef TGRL_SOURCE_DIR
-  const fs::path in_tree = fs::path(TGRL_SOURCE_DIR) / p;
-  if (fs::exists(in_tree)) return in_tree.string();
-#endif
-  return p;
-}
-}  // namespace
 
 const EnvRegistry& env_registry() {
   static const EnvRegistry reg = [] {
@@ -61,7 +45,7 @@ const TeacherRegistry& teacher_registry() {
       o.std_floor = c.get_double("std_floor", o.std_floor, 1e-6, 10.0);
       o.deterministic = c.get_bool("deterministic", o.deterministic);
       try {
-        return load_policy_teacher(resolve_data_path(path), env.teacher_obs_spec(), env.action_spec(), o);
+        return load_policy_teacher(tgrl::resolve_data_path(path), env.teacher_obs_spec(), env.action_spec(), o);
       } catch (const std::exception& e) {
         c.fail("path", e.what());
       }

@@ -21,6 +21,10 @@ struct ConfigError : std::runtime_error {
 /// Loads a YAML file; parse errors name the file, line and column.
 YAML::Node load_yaml_file(const std::string& path);
 
+/// A relative data file named in a config (shipped weights) is looked up from the working
+/// directory, then from the source tree, so shipped files work from anywhere. Otherwise unchanged.
+std::string resolve_data_path(const std::string& path);
+
 /// Applies "a.b.c=value" overrides (the value is parsed as YAML). Creates missing keys, so a
 /// misspelt key is then refused by the reader as unknown.
 void apply_override(YAML::Node& root, const std::string& assignment);
