@@ -226,8 +226,8 @@ TEST(ContinuousTgrl, MultiplierFollowsTheTeacherQuality) {
 }
 
 TEST(ContinuousTgrl, MonteCarloEstimatorDirection) {
-  auto up = make(algo_yaml("name: tgrl, estimator: monte_carlo, mu: 0.1"));
-  auto down = make(algo_yaml("name: tgrl, estimator: monte_carlo, mu: 0.1"));
+  auto up = make(algo_yaml("name: tgrl, estimator: monte_carlo, mu: 0.1, lambda_step: iteration"));
+  auto down = make(algo_yaml("name: tgrl, estimator: monte_carlo, mu: 0.1, lambda_step: iteration"));
   Episode m, a;
   m.rewards = {-1.f, -1.f};
   a.rewards = {-3.f, -3.f};
@@ -239,6 +239,32 @@ TEST(ContinuousTgrl, MonteCarloEstimatorDirection) {
   a.policy = PolicyId::Main;
   down->end_iteration({&m, &a});
   EXPECT_GT(down->lambda(), 9.0);
+}
+
+TEST(ContinuousTgrl, MonteCarloStepsOncePerUpdateWithLambdaStepUpdate) {
+  // The same iteration (3 updates, then pi's episode beats pi_R's): `update` takes the
+  // Monte-Carlo step 3 times, `iteration` once. The normalizer sees the same spread each step, so
+  // the moves differ exactly 3x.
+  set_compute_threads(1);
+  Episode m, a;
+  m.rewards = {-1.f, -1.f};
+  a.rewards = {-3.f, -3.f};
+  a.policy = PolicyId::Aux;
+  double moved[2];
+  int i = 0;
+  for (const char* step : {"update", "iteration"}) {
+    auto algo = make(algo_yaml(std::string("name: tgrl, estimator: monte_carlo, mu: 0.1, lambda_step: ") + step));
+    std::mt19937_64 rng(3);
+    ReplayBuffer buf = toy_buffer(rng);
+    for (int u = 0; u < 3; ++u) algo->update(buf.sample(4, 0.9, rng));
+    EXPECT_EQ(algo->lambda(), 9.0) << step << ": Monte-Carlo moves lambda only at the iteration's end";
+    algo->end_iteration({&m, &a});
+    moved[i++] = 9.0 - algo->lambda();
+    algo->end_iteration({&m, &a});  // no updates since: `update` takes no step, `iteration` one
+    if (std::string(step) == "update") EXPECT_EQ(9.0 - algo->lambda(), moved[0]);
+  }
+  EXPECT_GT(moved[1], 0.0);
+  EXPECT_NEAR(moved[0], 3.0 * moved[1], 1e-9);
 }
 
 TEST(ContinuousTgrl, ImitationTermIsClipped) {

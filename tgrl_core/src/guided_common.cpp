@@ -51,9 +51,11 @@ void GuidanceControl::end_iteration(const std::vector<const Episode*>& collected
       s1 += r;
       s2 += r * r;
     }
+    const int64_t steps = g_.lambda_per_update ? iter_count : 1;  // updates since the last iteration
+    iter_count = 0;
     if (nm == 0 || na == 0) return;
-    const double n = nm + na, mean = s1 / n;
-    lagrange_.step(sm / nm - sa / na, std::sqrt(std::max(0.0, s2 / n - mean * mean)));
+    const double n = nm + na, mean = s1 / n, spread = std::sqrt(std::max(0.0, s2 / n - mean * mean));
+    for (int64_t k = 0; k < steps; ++k) lagrange_.step(sm / nm - sa / na, spread);
   } else if (!g_.lambda_per_update && iter_count > 0) {
     lagrange_.step(iter_diff_sum / iter_count, iter_spread_sum / iter_count);
     iter_diff_sum = iter_spread_sum = 0;

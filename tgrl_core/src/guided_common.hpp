@@ -63,6 +63,12 @@ class GuidanceControl {
   /// step now (per update) or accumulated for end_iteration. Returns the normalized D applied (0
   /// when accumulated).
   double on_batch_estimate(double diff, double spread);
+  /// Every gradient update calls this; with the Monte-Carlo estimator and `lambda_step: update`
+  /// the iteration's dual step is then taken once per update of the iteration (as the buffer
+  /// estimator steps), with that iteration's one Monte-Carlo D.
+  void on_update() {
+    if (g_.has_aux() && g_.estimator == Guidance::Estimator::MonteCarlo) ++iter_count;
+  }
   /// Per-iteration dual step: Monte-Carlo (the episodes just collected, half pi, half pi_R), or
   /// the accumulated buffer estimates when stepping once per iteration.
   void end_iteration(const std::vector<const Episode*>& collected);

@@ -424,6 +424,7 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
   if (g_.has_reward_critic()) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
   if (g_.has_imitation()) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
   ++updates_;
+  control_.on_update();
 
   st.emplace_back("loss_q", critic_loss.item<double>());
   st.emplace_back("loss_pi", loss_pi.item<double>());

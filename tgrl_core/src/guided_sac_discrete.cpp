@@ -221,6 +221,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   if (has_reward_critic_) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
   if (has_imitation_) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
   ++updates_;
+  control_.on_update();
 
   st.emplace_back("loss_q", critic_loss.item<double>());
   st.emplace_back("loss_pi", loss_pi.item<double>());
