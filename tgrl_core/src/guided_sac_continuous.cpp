@@ -193,6 +193,22 @@ SeqNet load_actor_file(const std::string& path, ActorFile& m) {
   }
 }
 
+std::string actor_file_mismatch(const ActorFile& m, const ObsSpec& obs, const std::string& obs_name,
+                                const ActionSpec& act) {
+  auto shape_str = [](const std::vector<int64_t>& s) {
+    std::string out = "{";
+    for (size_t i = 0; i < s.size(); ++i) out += (i ? "," : "") + std::to_string(s[i]);
+    return out + "}";
+  };
+  if (m.obs.shape != obs.shape)
+    return "saved for observations of shape " + shape_str(m.obs.shape) + ", " + obs_name + " is " +
+           shape_str(obs.shape);
+  if (m.action.n != act.n || m.action.low != act.low || m.action.high != act.high)
+    return "saved for another action space (Box(" + std::to_string(m.action.n) + ") with other bounds than Box(" +
+           std::to_string(act.n) + ")";
+  return "";
+}
+
 // ------------------------------------------------------------------ learner
 GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContext& ctx, ContinuousSacConfig cfg,
                                          Guidance g)
@@ -215,9 +231,8 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
       throw InitPolicyError(e.what());
     }
   }();
-  if (m.obs.shape != ctx_.obs.shape) throw fail("saved for another observation shape");
-  if (m.action.n != n_ || m.action.low != ctx_.action.low || m.action.high != ctx_.action.high)
-    throw fail("saved for another action space");
+  if (const std::string why = actor_file_mismatch(m, ctx_.obs, "this run's observation", ctx_.action); !why.empty())
+    throw fail(why);
   const NetConfig& a = m.net;
   const NetConfig& b = cfg_.net;
   if (a.recurrent != b.recurrent || a.obs_embed != b.obs_embed || a.action_embed != b.action_embed || a.mlp != b.mlp ||
@@ -225,18 +240,9 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
     throw fail("its network (net: recurrent, lstm, obs_embed, action_embed, mlp) differs from this config's");
   if (m.log_std_min != cfg_.log_std_min || m.log_std_max != cfg_.log_std_max)
     throw fail("its log_std bounds differ from this config's log_std_min / log_std_max");
-  torch::NoGradGuard ng;
-  auto from = src->named_parameters(true);
-  for (SeqNet* dst : {&nets_.pi, &nets_.pi_aux}) {
-    if (!*dst) continue;
-    auto to = (*dst)->named_parameters(true);
-    if (to.size() != from.size()) throw fail("parameter count differs");
-    for (auto& kv : from) {
-      auto* p = to.find(kv.key());
-      if (!p || !p->sizes().equals(kv.value().sizes())) throw fail("parameter '" + kv.key() + "' differs");
-      p->copy_(kv.value());
-    }
-  }
+  // Same observation, action and network config, so the same architecture: copy in order.
+  hard_update(*nets_.pi, *src);
+  if (nets_.pi_aux) hard_update(*nets_.pi_aux, *src);
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {

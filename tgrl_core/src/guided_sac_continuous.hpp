@@ -98,6 +98,10 @@ struct ActorFile {
 void save_actor_file(const std::string& path, SeqNet& net, const ActorFile& meta);
 /// Throws std::runtime_error naming the path for a missing, corrupt or foreign file.
 SeqNet load_actor_file(const std::string& path, ActorFile& meta);
+/// Why an actor file does not fit observations `obs` (called `obs_name` in the message) and
+/// actions `act`; empty when it fits.
+std::string actor_file_mismatch(const ActorFile& meta, const ObsSpec& obs, const std::string& obs_name,
+                                const ActionSpec& act);
 
 /// A bad `init_policy` file (missing, corrupt, or built for another observation, action or network).
 struct InitPolicyError : std::runtime_error {

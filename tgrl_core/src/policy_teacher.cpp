@@ -9,12 +9,6 @@ namespace tgrl {
 
 namespace {
 
-std::string shape_str(const std::vector<int64_t>& s) {
-  std::string out = "{";
-  for (size_t i = 0; i < s.size(); ++i) out += (i ? "," : "") + std::to_string(s[i]);
-  return out + "}";
-}
-
 class PolicyTeacher : public Teacher {
  public:
   PolicyTeacher(SeqNet net, const ActorFile& meta, const PolicyTeacherOptions& opt)
@@ -48,12 +42,8 @@ std::unique_ptr<Teacher> load_policy_teacher(const std::string& policy_path, con
   if (act.discrete()) throw fail("a policy teacher needs a Box action space");
   ActorFile meta;
   SeqNet net = load_actor_file(policy_path, meta);
-  if (meta.obs.shape != obs.shape)
-    throw fail("saved for observations of shape " + shape_str(meta.obs.shape) + ", the teacher observation is " +
-               shape_str(obs.shape));
-  if (meta.action.n != act.n || meta.action.low != act.low || meta.action.high != act.high)
-    throw fail("saved for another action space (Box(" + std::to_string(meta.action.n) + ") with other bounds than Box(" +
-               std::to_string(act.n) + ")");
+  if (const std::string why = actor_file_mismatch(meta, obs, "the teacher observation", act); !why.empty())
+    throw fail(why);
   net->eval();
   return std::make_unique<PolicyTeacher>(std::move(net), meta, opt);
 }
