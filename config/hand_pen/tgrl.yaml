@@ -22,10 +22,11 @@ algo:
   # (`buffer`, the gridworlds' estimator) said pi_R was ahead at every evaluation row of every run
   # while the collected returns said pi was (README, Shadow Hand: "the estimator"), and lambda rose.
   estimator: monte_carlo
-  # One dual step per iteration: the setting of every measured hand TGRL run in the README. With
-  # mu 3e-3 lambda then moves by ~0.4 in 100k env steps (c stays ~0.3). `update` takes the
-  # iteration's step once per gradient update (50 here), as the buffer estimator does.
-  lambda_step: iteration
+  # The iteration's D is stepped once per gradient update (50 here), the rate of the gridworld
+  # runs. Measured (README, Shadow Hand, session 16): lambda reaches 0 (c = alpha = 3) by ~44k env
+  # steps; 0.49 mean success over seeds 0-2 at 100k. `iteration` (one step per iteration, the
+  # runs before session 16) moves lambda by ~0.4 in 100k env steps, c stays ~0.3: 0.20.
+  lambda_step: update
   gamma: 0.9
   tau: 0.005
   lr: 3.0e-4
