@@ -382,7 +382,10 @@ TEST(PolicyTeacher, BadFilesAndMismatchesAreRefused) {
     make_algorithm({os, d, 0}, ConfigReader(cfg, "test"))->save_policy(disc);
   }
   EXPECT_NE(msg([&] { load_policy_teacher(disc, os, box()); }).find("not a continuous actor"), std::string::npos);
-  EXPECT_NE(msg([&] { load_policy_teacher(good, ObsSpec{{kDim + 1}}, box()); }).find("shape"), std::string::npos);
+  const std::string wrong_shape = msg([&] { load_policy_teacher(good, ObsSpec{{kDim + 1}}, box()); });
+  static_assert(kDim == 2, "the expected message below spells the shapes out");
+  EXPECT_NE(wrong_shape.find("shape [2], the teacher observation is [3]"), std::string::npos) << wrong_shape;
+  EXPECT_EQ(ObsSpec::shape_string({3, 15, 15}), "[3, 15, 15]");
   EXPECT_NE(msg([&] { load_policy_teacher(good, os, box(kDim, -1.f, 1.f)); }).find("action space"), std::string::npos);
   EXPECT_NE(msg([&] { load_policy_teacher(good, os, box(kDim + 1)); }).find("action space"), std::string::npos);
   auto t = load_policy_teacher(good, os, box());

@@ -195,14 +195,8 @@ SeqNet load_actor_file(const std::string& path, ActorFile& m) {
 
 std::string actor_file_mismatch(const ActorFile& m, const ObsSpec& obs, const std::string& obs_name,
                                 const ActionSpec& act) {
-  auto shape_str = [](const std::vector<int64_t>& s) {
-    std::string out = "{";
-    for (size_t i = 0; i < s.size(); ++i) out += (i ? "," : "") + std::to_string(s[i]);
-    return out + "}";
-  };
   if (m.obs.shape != obs.shape)
-    return "saved for observations of shape " + shape_str(m.obs.shape) + ", " + obs_name + " is " +
-           shape_str(obs.shape);
+    return "saved for observations of shape " + m.obs.shape_string() + ", " + obs_name + " is " + obs.shape_string();
   if (m.action.n != act.n || m.action.low != act.low || m.action.high != act.high)
     return "saved for another action space (Box(" + std::to_string(m.action.n) + ") with other bounds than Box(" +
            std::to_string(act.n) + ")";

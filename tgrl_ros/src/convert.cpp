@@ -2,20 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <ros/time.h>
 
 namespace tgrl_ros {
 
 namespace {
-std::string shape_str(const std::vector<int64_t>& s) {
-  std::ostringstream os;
-  os << '[';
-  for (size_t i = 0; i < s.size(); ++i) os << (i ? ", " : "") << s[i];
-  os << ']';
-  return os.str();
-}
 [[noreturn]] void bad(const std::string& what) { throw tgrl::InvalidInput(what); }
 }  // namespace
 
@@ -172,7 +164,7 @@ tgrl::Command to_command(const tgrl::Vec& action, uint64_t step_id, const std_ms
 
 tgrl::Vec from_msg(const tgrl::EnvObservation& m, const tgrl::ObsSpec& spec) {
   if (!m.shape.empty() && m.shape != spec.shape)
-    bad("observation shape " + shape_str(m.shape) + ", expected " + shape_str(spec.shape));
+    bad("observation shape " + tgrl::ObsSpec::shape_string(m.shape) + ", expected " + spec.shape_string());
   if (static_cast<int64_t>(m.data.size()) != spec.size())
     bad("observation has " + std::to_string(m.data.size()) + " values, expected " + std::to_string(spec.size()));
   check_finite(m.data.data(), m.data.size(), "observation.data");

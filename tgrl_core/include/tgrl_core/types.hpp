@@ -19,6 +19,13 @@ struct ObsSpec {
     return n;
   }
   bool is_image() const { return shape.size() == 3; }
+  /// "[3, 15, 15]": the one spelling of a shape in error messages.
+  static std::string shape_string(const std::vector<int64_t>& s) {
+    std::string out = "[";
+    for (size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + std::to_string(s[i]);
+    return out + "]";
+  }
+  std::string shape_string() const { return shape_string(shape); }
 };
 
 /// Discrete(n): actions are one float holding the index 0..n-1. Box(n): n floats in [low, high].
