@@ -50,6 +50,7 @@
   <test_depend>python3-pil</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <export>
   </export>

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -571,6 +572,54 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   c.trainer->log = nullptr;
   for (int i = 0; i < 4; ++i) c.trainer->iterate();
   EXPECT_NE(probe(*a.trainer), probe(*c.trainer));
+}
+
+TEST(RunInfo, EveryStartIsRecordedWithItsConfigAndKernelVariables) {
+  const auto path = write_tmp("tgrl_run_info.yaml", kTinyRun);
+  const auto dir = (fs::temp_directory_path() / "tgrl_run_info").string();
+  fs::remove_all(dir);
+  const char* had = std::getenv("OPENBLAS_CORETYPE");  // (read at load time: setting it here changes no kernel)
+  const std::string previous = had ? had : "";
+  ::setenv("OPENBLAS_CORETYPE", "Haswell", 1);
+  ::unsetenv("ATEN_CPU_CAPABILITY");
+  auto a = build_run_from_file(path, {"train.env_steps=100000"}, dir, nullptr);
+  a.trainer->log = nullptr;
+  record_run_start(dir, a, "tgrl_train --first");
+  for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  // a resume with a new budget appends its own entry and keeps the first
+  auto b = build_run_from_file(path, {"train.env_steps=200000"}, dir, nullptr);
+  b.trainer->log = nullptr;
+  b.trainer->load_checkpoint(b.trainer->checkpoint_path());
+  record_run_start(dir, b, "tgrl_train --second");
+  const YAML::Node info = YAML::LoadFile(dir + "/run_info.yaml");
+  ASSERT_TRUE(info["starts"].IsSequence());
+  ASSERT_EQ(info["starts"].size(), 2u);
+  const YAML::Node first = info["starts"][0], second = info["starts"][1];
+  EXPECT_EQ(first["command"].as<std::string>(), "tgrl_train --first");
+  EXPECT_EQ(first["from_env_step"].as<int64_t>(), 0);
+  EXPECT_EQ(first["config"]["train"]["env_steps"].as<int64_t>(), 100000);
+  EXPECT_EQ(first["config"]["seed"].as<int64_t>(), 3);
+  EXPECT_EQ(second["from_env_step"].as<int64_t>(), b.trainer->env_steps());
+  EXPECT_GT(second["from_env_step"].as<int64_t>(), 0);
+  EXPECT_EQ(second["config"]["train"]["env_steps"].as<int64_t>(), 200000);
+  EXPECT_EQ(second["environment"]["OPENBLAS_CORETYPE"].as<std::string>(), "Haswell");
+  EXPECT_FALSE(second["environment"]["ATEN_CPU_CAPABILITY"]);
+  EXPECT_FALSE(first["time"].as<std::string>().empty());
+  EXPECT_FALSE(first["cpu"].as<std::string>().empty());
+  // The recorded config builds the same run (it is the file plus the overrides).
+  const auto again = write_tmp("tgrl_run_info_again.yaml", YAML::Dump(second["config"]));
+  EXPECT_NO_THROW(build_run_from_file(again, {}, "", nullptr));
+  // A damaged record is an error that names the file, and it is left as it was.
+  { std::ofstream(dir + "/run_info.yaml") << "starts: [unclosed\n"; }
+  try {
+    record_run_start(dir, b, "tgrl_train --third");
+    ADD_FAILURE() << "a damaged run_info.yaml was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("run_info.yaml"), std::string::npos) << e.what();
+  }
+  std::ifstream f(dir + "/run_info.yaml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), "starts: [unclosed\n");
+  had ? ::setenv("OPENBLAS_CORETYPE", previous.c_str(), 1) : ::unsetenv("OPENBLAS_CORETYPE");
 }
 
 TEST(Training, DeterministicForASeed) {

@@ -1,6 +1,15 @@
 #include "run_setup.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
 #include "tgrl_core/algorithm.hpp"
+#include "tgrl_core/checkpoint.hpp"
 #include "tgrl_envs/registry.hpp"
 
 namespace tgrl {
@@ -9,6 +18,7 @@ RunSetup build_run(YAML::Node root, const std::string& source, const std::string
                    const RunHooks& hooks) {
   ConfigReader top(root, source);
   RunSetup s;
+  s.config = YAML::Clone(root);
   s.seed = static_cast<uint64_t>(top.get_int("seed", 0, 0, int64_t(1) << 62));
   s.threads = static_cast<int>(top.get_int("threads", 1, 1, 256));
   set_compute_threads(s.threads);
@@ -51,6 +61,58 @@ RunSetup build_run_from_file(const std::string& path, const std::vector<std::str
   for (const auto& o : overrides) apply_override(root, o);
   if (seed_override) root["seed"] = *seed_override;
   return build_run(root, path, out_dir, hooks);
+}
+
+const std::vector<std::string>& numeric_env_vars() {
+  static const std::vector<std::string> names{"OPENBLAS_CORETYPE",   "OPENBLAS_NUM_THREADS", "OPENBLAS_VERBOSE",
+                                              "ATEN_CPU_CAPABILITY", "OMP_NUM_THREADS",      "MKL_NUM_THREADS"};
+  return names;
+}
+
+namespace {
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+}  // namespace
+
+void record_run_start(const std::string& out_dir, const RunSetup& run, const std::string& command) {
+  if (out_dir.empty()) return;
+  const std::string path = out_dir + "/run_info.yaml";
+  YAML::Node info = std::filesystem::exists(path) ? load_yaml_file(path) : YAML::Node(YAML::NodeType::Map);
+  if (!info.IsMap() || (info["starts"] && !info["starts"].IsSequence()))
+    throw std::runtime_error(path + ": not a run_info file (expected a map with a 'starts' list)");
+  YAML::Node start(YAML::NodeType::Map);
+  start["time"] = utc_now();
+  char host[256] = {0};
+  start["host"] = gethostname(host, sizeof host - 1) == 0 ? std::string(host) : std::string("unknown");
+  start["cpu"] = cpu_model();
+  start["command"] = command;
+  start["from_env_step"] = run.trainer ? run.trainer->env_steps() : 0;
+  YAML::Node vars(YAML::NodeType::Map);
+  for (const auto& name : numeric_env_vars())
+    if (const char* v = std::getenv(name.c_str())) vars[name] = std::string(v);
+  start["environment"] = vars;
+  start["config"] = run.config;
+  info["starts"].push_back(start);
+  YAML::Emitter out;
+  out << info;
+  std::filesystem::create_directories(out_dir);
+  write_file_atomic(path, std::string(out.c_str()) + "\n");
 }
 
 }  // namespace tgrl

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   app.add_option("--config", config, "YAML run configuration (config/<env>/<algo>.yaml)")->required();
   auto* seed_opt = app.add_option("--seed", seed, "seed (overrides the file's `seed`)");
-  app.add_option("--out", out, "output directory: metrics.csv, final_eval.json, policy.pt, checkpoint.tgrl");
+  app.add_option("--out", out, "output directory: metrics.csv, final_eval.json, policy.pt, checkpoint.tgrl, run_info.yaml");
   app.add_flag("--resume", resume, "continue exactly from <out>/checkpoint.tgrl if it exists");
   app.add_option("overrides", overrides, "key=value overrides, e.g. algo.alpha=1 train.env_steps=5000");
   CLI11_PARSE(app, argc, argv);
@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
       run.trainer->load_checkpoint(ckpt);
       std::cout << "resumed from " << ckpt << " at env step " << run.trainer->env_steps() << std::endl;
     }
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+    tgrl::record_run_start(out, run, command);
     run.trainer->run();
   } catch (const tgrl::ConfigError& e) {
     std::cerr << "config error: " << e.what() << std::endl;

@@ -7,6 +7,8 @@ import threading
 import time
 import unittest
 
+import yaml
+
 import rospy
 import rostest
 from tgrl.msg import Command, EnvStepResult, PolicySnapshot, TrainingStats
@@ -58,8 +60,15 @@ class Training(unittest.TestCase):
             js = json.load(f)
         self.assertEqual(js["env"], "tiger_door")
         self.assertGreaterEqual(js["env_steps"], 300)
-        for name in ("metrics.csv", "policy.pt", "checkpoint.tgrl", "snapshot.tgrl"):
+        for name in ("metrics.csv", "policy.pt", "checkpoint.tgrl", "snapshot.tgrl", "run_info.yaml"):
             self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+        with open(os.path.join(out, "run_info.yaml")) as f:
+            info = yaml.safe_load(f)
+        self.assertEqual(len(info["starts"]), 1)
+        start = info["starts"][0]
+        self.assertIn("through the sim and teacher nodes", start["command"])
+        self.assertEqual(start["from_env_step"], 0)
+        self.assertEqual(start["config"]["env"]["name"], "tiger_door")
         shutil.rmtree(out, ignore_errors=True)
 
 

@@ -86,13 +86,15 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   }
   tgrl::RunSetup run = tgrl::build_run(cfg.root, cfg.source, out_, hooks);
   env_name_ = cfg.root["env"]["name"].as<std::string>();  // validated by build_run
-  trainer_ = std::move(run.trainer);
-  trainer_->log = [](const std::string& s) { ROS_INFO_NAMED(kLog, "%s", s.c_str()); };
-  if (resume && fs::exists(trainer_->checkpoint_path())) {
-    trainer_->load_checkpoint(trainer_->checkpoint_path());
-    ROS_INFO_NAMED(kLog, "resumed from %s at env step %ld", trainer_->checkpoint_path().c_str(),
-                   static_cast<long>(trainer_->env_steps()));
+  run.trainer->log = [](const std::string& s) { ROS_INFO_NAMED(kLog, "%s", s.c_str()); };
+  if (resume && fs::exists(run.trainer->checkpoint_path())) {
+    run.trainer->load_checkpoint(run.trainer->checkpoint_path());
+    ROS_INFO_NAMED(kLog, "resumed from %s at env step %ld", run.trainer->checkpoint_path().c_str(),
+                   static_cast<long>(run.trainer->env_steps()));
   }
+  tgrl::record_run_start(out_, run, ros::this_node::getName() + " (config " + cfg.source + ", " +
+                                        (in_process_ ? "in-process" : "through the sim and teacher nodes") + ")");
+  trainer_ = std::move(run.trainer);
   last_steps_ = trainer_->env_steps();
   last_wall_ = trainer_->wall_seconds();
   stats_pub_ = nh_.advertise<tgrl::TrainingStats>("training_stats", 100);
