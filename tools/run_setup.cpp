@@ -64,8 +64,9 @@ RunSetup build_run_from_file(const std::string& path, const std::vector<std::str
 }
 
 const std::vector<std::string>& numeric_env_vars() {
-  static const std::vector<std::string> names{"OPENBLAS_CORETYPE",   "OPENBLAS_NUM_THREADS", "OPENBLAS_VERBOSE",
-                                              "ATEN_CPU_CAPABILITY", "OMP_NUM_THREADS",      "MKL_NUM_THREADS"};
+  // OPENBLAS_CORETYPE and ATEN_CPU_CAPABILITY pick the kernels; the rest set thread counts.
+  static const std::vector<std::string> names{"OPENBLAS_CORETYPE", "ATEN_CPU_CAPABILITY", "OPENBLAS_NUM_THREADS",
+                                              "OMP_NUM_THREADS", "MKL_NUM_THREADS"};
   return names;
 }
 
@@ -111,7 +112,7 @@ void record_run_start(const std::string& out_dir, const RunSetup& run, const std
   info["starts"].push_back(start);
   YAML::Emitter out;
   out << info;
-  std::filesystem::create_directories(out_dir);
+  std::filesystem::create_directories(out_dir);  // (the Trainer makes it too, but not every caller has one)
   write_file_atomic(path, std::string(out.c_str()) + "\n");
 }
 
