@@ -13,6 +13,13 @@ fi
 t1=$(date +%s)
 bash scripts/build.sh
 t2=$(date +%s)
+# The rostests find the package through ROS_PACKAGE_PATH. catkin's build tree records only the
+# variables that differed from the configuring shell, so a workspace configured from a shell that
+# had already sourced devel/setup.bash would leave it out; source the setup file explicitly.
+set +u
+# shellcheck disable=SC1091
+source "$ROOT/.ws/devel/setup.bash"
+set -u
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 rc=0
