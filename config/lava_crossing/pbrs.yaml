@@ -13,7 +13,9 @@ teacher:
   # slip: 0.12 / mistakes: 0.04 (instead): the other two 40% constructions (README, "Sub-optimal teachers")
 algo:
   name: pbrs
-  imitation_steps: 5000  # phase 1: TSL policy pi_f and its value; then SAC on r + gamma V_f(h') - V_f(h)
+  imitation_steps: 40000  # phase 1: TSL policy pi_f and its value; then SAC on r + gamma V_f(h') - V_f(h).
+                          # 40k, not Tiger Door's 5k: phase 1 should end with a converged imitation policy,
+                          # and Lava TSL is at 0 at 5k, 0.95-1.00 from ~35k (README, "Lava baselines at HEAD")
   potential_scale: 1.0   # r + k (gamma V_f(h') - V_f(h)); 0: the same two phases without shaping (ablation)
   gamma: 0.9
   tau: 0.005
