@@ -537,7 +537,14 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   const std::vector<std::string> budget{"train.env_steps=100000"};
   auto a = build_run_from_file(path, budget, dir_a, nullptr);
   a.trainer->log = nullptr;
-  for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  a.trainer->iterate();
+  EXPECT_FALSE(fs::exists(dir_a + "/policy.pt"));  // no checkpoint yet (checkpoint_every: 2)
+  a.trainer->iterate();
+  // the checkpoint writes the deployable policy next to it, atomically (no temporary left)
+  EXPECT_TRUE(a.trainer->checkpointed());
+  ASSERT_TRUE(fs::exists(dir_a + "/policy.pt"));
+  EXPECT_GT(fs::file_size(dir_a + "/policy.pt"), 0u);
+  EXPECT_FALSE(fs::exists(dir_a + "/policy.pt.tmp"));
   const int64_t steps_at_2 = a.trainer->env_steps();
   fs::create_directories(dir_b);
   fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");

@@ -329,6 +329,7 @@ bool Trainer::iterate() {
   }
   if (!out_dir_.empty() && cfg_.checkpoint_every > 0 && iterations_ % cfg_.checkpoint_every == 0) {
     save_checkpoint(checkpoint_path());
+    save_policy(out_dir_ + "/policy.pt");
     checkpointed_ = true;
   }
   return env_steps_ < cfg_.env_steps;
@@ -449,9 +450,15 @@ void Trainer::run() {
   }
   if (!out_dir_.empty()) {
     save_checkpoint(checkpoint_path());
-    algo_->save_policy(out_dir_ + "/policy.pt");
+    save_policy(out_dir_ + "/policy.pt");
     write_final(ev);
   }
+}
+
+void Trainer::save_policy(const std::string& path) const {
+  const std::string tmp = path + ".tmp";
+  algo_->save_policy(tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": rename failed");
 }
 
 void Trainer::save_checkpoint(const std::string& path) const {

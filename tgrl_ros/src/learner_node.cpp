@@ -147,9 +147,7 @@ void LearnerNode::publish_snapshot() {
   // loads with Algorithm::load_state; policy.pt (the student's weights) is written next to it.
   const std::string path = out_ + "/snapshot.tgrl";
   tgrl::write_checkpoint(path, {{"algorithm", trainer_->algorithm().save_state()}});
-  const std::string pt = out_ + "/policy.pt", tmp = pt + ".tmp";
-  trainer_->algorithm().save_policy(tmp);
-  fs::rename(tmp, pt);
+  trainer_->save_policy(out_ + "/policy.pt");
   tgrl::PolicySnapshot m;
   m.header = make_header();
   m.version = ++snapshot_version_;

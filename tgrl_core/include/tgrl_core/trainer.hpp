@@ -60,7 +60,8 @@ class Trainer {
  public:
   Trainer(TrainConfig cfg, std::unique_ptr<Env> env, std::unique_ptr<Env> eval_env,
           std::unique_ptr<Teacher> teacher, std::unique_ptr<Algorithm> algo, std::string out_dir, uint64_t seed);
-  /// Trains until the budget; writes metrics.csv, final_eval.json, policy.pt and checkpoints.
+  /// Trains until the budget; writes metrics.csv, final_eval.json, policy.pt and checkpoints
+  /// (policy.pt is rewritten at each checkpoint too).
   void run();
   /// One iteration (collect, update, dual step, maybe evaluate/checkpoint). False once the budget is spent.
   bool iterate();
@@ -69,6 +70,11 @@ class Trainer {
   /// algorithms) next to the main env; run_setup adds train.collectors - 1 of them.
   void add_collector(std::unique_ptr<Env> env, std::unique_ptr<Teacher> teacher);
   void save_checkpoint(const std::string& path) const;
+  /// Writes the algorithm's deployable policy (Algorithm::save_policy) to `path` atomically: a
+  /// temporary file, then a rename, so a reader or a kill never leaves a partial file. With an
+  /// output directory, every checkpoint also writes `policy.pt` this way, so a long run's latest
+  /// actor can be copied out (and loaded with algo.init_policy) before the run ends.
+  void save_policy(const std::string& path) const;
   void load_checkpoint(const std::string& path);
   std::string checkpoint_path() const { return out_dir_ + "/checkpoint.tgrl"; }
   int64_t env_steps() const { return env_steps_; }
