@@ -144,10 +144,10 @@ void LearnerNode::publish_stats() {
 
 void LearnerNode::publish_snapshot() {
   // The algorithm's whole state in the checkpoint format (section "algorithm"), which policy_node
-  // loads with Algorithm::load_state; policy.pt (the student's weights) is written next to it.
+  // loads with Algorithm::load_state. policy.pt (the student's weights) is already next to it:
+  // this runs only after a checkpoint or Trainer::run(), and both have just written it.
   const std::string path = out_ + "/snapshot.tgrl";
   tgrl::write_checkpoint(path, {{"algorithm", trainer_->algorithm().save_state()}});
-  trainer_->save_policy(out_ + "/policy.pt");
   tgrl::PolicySnapshot m;
   m.header = make_header();
   m.version = ++snapshot_version_;
