@@ -55,6 +55,23 @@ add_test(NAME reproduce_dry_run_filter COMMAND bash -c
    tail -n 1 dry.txt | grep -q '^2 runs of '; \
    ! /usr/bin/python3 $r quick --dry-run --out /tmp/tgrl_dry --filter '(' 2>err.txt; grep -q -- '--filter' err.txt")
 
+# tgrl_checkpoint: a stripped copy keeps everything but the buffer, and --resume continues from it
+# (warning that the buffer is empty) to the new budget, updating again once the buffer refills; a file that is not a checkpoint is refused.
+add_test(NAME checkpoint_tool COMMAND bash -c
+  "set -e; rm -rf ck1 ck2 s.tgrl; mkdir ck2; t=$<TARGET_FILE:tgrl_train>; k=$<TARGET_FILE:tgrl_checkpoint>; \
+   o='train.updates_per_iter=5 train.eval_episodes=5 train.final_eval_episodes=5 train.stop_at_target=false'; \
+   $t --config ${PROJECT_SOURCE_DIR}/config/tiger_door/tgrl.yaml --out ck1 train.env_steps=300 $o > log1.txt; \
+   $k info ck1/checkpoint.tgrl > info1.txt; grep -q '^buffer: ' info1.txt; \
+   $k strip-buffer ck1/checkpoint.tgrl s.tgrl > info2.txt; cp s.tgrl ck2/checkpoint.tgrl; ! grep -q '^buffer: ' info2.txt; \
+   grep -q '^algorithm: ' info2.txt; test $(stat -c %s s.tgrl) -lt $(stat -c %s ck1/checkpoint.tgrl); \
+   n1=$(grep -o 'env_steps [0-9]*' info1.txt); test \"$n1\" = \"$(grep -o 'env_steps [0-9]*' info2.txt)\"; \
+   $t --config ${PROJECT_SOURCE_DIR}/config/tiger_door/tgrl.yaml --out ck2 --resume train.env_steps=1000 $o > log2.txt 2>&1; \
+   grep -q 'no replay buffer' log2.txt; grep -q 'resumed from' log2.txt; \
+   test $(wc -l < ck2/metrics.csv) -gt $(wc -l < ck1/metrics.csv); \
+   u1=$(tail -n 1 ck1/metrics.csv | cut -d, -f4); test $(tail -n 1 ck2/metrics.csv | cut -d, -f4) -gt $u1; \
+   ! $k strip-buffer ck1/metrics.csv x.tgrl 2>err.txt; grep -q 'not a tgrl checkpoint' err.txt; \
+   ! $k strip-buffer s.tgrl y.tgrl 2>err.txt; grep -q 'no buffer section' err.txt")
+
 # tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
 # value is refused with the key named.
 add_test(NAME teacher_eval_tool COMMAND bash -c

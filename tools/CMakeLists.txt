@@ -26,3 +26,7 @@ target_link_libraries(tgrl_bench_env tgrl_envs CLI11::CLI11)
 # A run config's teacher acting on its own (sub-optimal teacher knobs are measured with it).
 add_executable(tgrl_teacher_eval tgrl_teacher_eval.cpp)
 target_link_libraries(tgrl_teacher_eval tgrl_envs CLI11::CLI11)
+
+# A checkpoint's sections and counters; a copy without the replay buffer to move a run between machines.
+add_executable(tgrl_checkpoint tgrl_checkpoint.cpp)
+target_link_libraries(tgrl_checkpoint tgrl_core CLI11::CLI11)
