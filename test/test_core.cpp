@@ -11,6 +11,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "run_setup.hpp"
 #include "trainer_probe.hpp"
@@ -522,6 +523,37 @@ TEST(Checkpoint, CorruptFileIsRefused) {
     f.put('y');
   }
   EXPECT_THROW(read_checkpoint(p), std::runtime_error);
+}
+
+TEST(Checkpoint, SectionsAndCounters) {
+  const Sections s{{"trainer", "x"}, {"algorithm", "y"}};
+  ASSERT_NE(find_section(s, "algorithm"), nullptr);
+  EXPECT_EQ(*find_section(s, "algorithm"), "y");
+  EXPECT_EQ(find_section(s, "buffer"), nullptr);
+  EXPECT_EQ(get_section(s, "trainer", "f.tgrl"), "x");
+  try {
+    get_section(s, "buffer", "f.tgrl");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "f.tgrl: checkpoint has no 'buffer' section");
+  }
+  // The counters round-trip, and what follows them in the section is left for the caller.
+  std::ostringstream os;
+  write_counters(os, TrainerCounters{950711, 9750, 975, 487000});
+  os << 1.5;
+  EXPECT_EQ(os.str(), "950711 9750 975 487000 1.5");
+  std::istringstream is(os.str());
+  TrainerCounters c;
+  ASSERT_TRUE(read_counters(is, c));
+  EXPECT_EQ(c.env_steps, 950711);
+  EXPECT_EQ(c.episodes, 9750);
+  EXPECT_EQ(c.iterations, 975);
+  EXPECT_EQ(c.updates, 487000);
+  double rest = 0;
+  EXPECT_TRUE(is >> rest);
+  EXPECT_EQ(rest, 1.5);
+  std::istringstream bad("12 13 x 14");
+  EXPECT_FALSE(read_counters(bad, c));
 }
 
 

@@ -18,14 +18,13 @@ namespace {
 void print_info(const std::string& path) {
   const tgrl::Sections s = tgrl::read_checkpoint(path);  // checks every section's checksum
   for (auto& kv : s) std::cout << kv.first << ": " << kv.second.size() << " bytes\n";
-  for (auto& kv : s)
-    if (kv.first == "trainer") {
-      std::istringstream is(kv.second);
-      long long env_steps = 0, episodes = 0, iterations = 0, updates = 0;
-      if (is >> env_steps >> episodes >> iterations >> updates)
-        std::cout << "env_steps " << env_steps << " episodes " << episodes << " iterations " << iterations
-                  << " updates " << updates << "\n";
-    }
+  if (const std::string* trainer = tgrl::find_section(s, "trainer")) {
+    std::istringstream is(*trainer);
+    tgrl::TrainerCounters c;
+    if (!tgrl::read_counters(is, c)) throw std::runtime_error(path + ": corrupt trainer section");
+    std::cout << "env_steps " << c.env_steps << " episodes " << c.episodes << " iterations " << c.iterations
+              << " updates " << c.updates << "\n";
+  }
 }
 
 }  // namespace
@@ -46,15 +45,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     tgrl::Sections s = tgrl::read_checkpoint(in);
+    if (!tgrl::find_section(s, "buffer")) throw std::runtime_error(in + ": checkpoint has no buffer section");
     tgrl::Sections kept;
-    bool had_buffer = false;
-    for (auto& kv : s) {
-      if (kv.first == "buffer")
-        had_buffer = true;
-      else
-        kept.push_back(std::move(kv));
-    }
-    if (!had_buffer) throw std::runtime_error(in + ": checkpoint has no buffer section");
+    for (auto& kv : s)
+      if (kv.first != "buffer") kept.push_back(std::move(kv));
     tgrl::write_checkpoint(out, kept);
     print_info(out);
   } catch (const std::exception& e) {

@@ -69,4 +69,23 @@ Sections read_checkpoint(const std::string& path) {
   return out;
 }
 
+const std::string* find_section(const Sections& sections, const std::string& name) {
+  for (const auto& kv : sections)
+    if (kv.first == name) return &kv.second;
+  return nullptr;
+}
+
+const std::string& get_section(const Sections& sections, const std::string& name, const std::string& path) {
+  if (const std::string* s = find_section(sections, name)) return *s;
+  throw std::runtime_error(path + ": checkpoint has no '" + name + "' section");
+}
+
+void write_counters(std::ostream& os, const TrainerCounters& c) {
+  os << c.env_steps << ' ' << c.episodes << ' ' << c.iterations << ' ' << c.updates << ' ';
+}
+
+bool read_counters(std::istream& is, TrainerCounters& c) {
+  return static_cast<bool>(is >> c.env_steps >> c.episodes >> c.iterations >> c.updates);
+}
+
 }  // namespace tgrl

@@ -464,7 +464,8 @@ void Trainer::save_policy(const std::string& path) const {
 void Trainer::save_checkpoint(const std::string& path) const {
   std::ostringstream st;
   st.precision(17);
-  st << env_steps_ << ' ' << episodes_ << ' ' << iterations_ << ' ' << updates_ << ' ' << steps_to_target_ << ' '
+  write_counters(st, TrainerCounters{env_steps_, episodes_, iterations_, updates_});
+  st << steps_to_target_ << ' '
      << wall_to_target_ << ' ' << wall() << ' ' << update_seconds_ << ' ' << recent_success_ << ' '
      << recent_return_ << ' ' << recent_aux_success_ << ' ' << recent_aux_return_ << ' ' << cfg_.env_steps << '\n'
      << rng_;
@@ -480,19 +481,19 @@ void Trainer::save_checkpoint(const std::string& path) const {
 
 void Trainer::load_checkpoint(const std::string& path) {
   auto sections = read_checkpoint(path);
-  auto get = [&](const std::string& k) -> const std::string& {
-    for (auto& kv : sections)
-      if (kv.first == k) return kv.second;
-    throw std::runtime_error(path + ": checkpoint has no '" + k + "' section");
-  };
+  auto get = [&](const std::string& k) -> const std::string& { return get_section(sections, k, path); };
   std::istringstream st(get("trainer"));
+  TrainerCounters c;
   double wall_saved = 0;
   int64_t budget_saved = 0;
-  if (!(st >> env_steps_ >> episodes_ >> iterations_ >> updates_ >> steps_to_target_ >> wall_to_target_ >>
-        wall_saved >> update_seconds_ >> recent_success_ >> recent_return_ >> recent_aux_success_ >>
-        recent_aux_return_ >> budget_saved >> rng_))
+  if (!(read_counters(st, c) && st >> steps_to_target_ >> wall_to_target_ >> wall_saved >> update_seconds_ >>
+        recent_success_ >> recent_return_ >> recent_aux_success_ >> recent_aux_return_ >> budget_saved >> rng_))
     throw std::runtime_error(path + ": corrupt trainer section");
   (void)budget_saved;
+  env_steps_ = c.env_steps;
+  episodes_ = c.episodes;
+  iterations_ = c.iterations;
+  updates_ = c.updates;
   wall_offset_ = wall_saved;
   start_time_ = now_s();
   algo_->load_state(get("algorithm"));

@@ -61,15 +61,12 @@ PolicyNode::PolicyNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
 
 void PolicyNode::load(const std::string& path) {
   const auto sections = tgrl::read_checkpoint(path);  // throws naming the file
-  for (const auto& kv : sections) {
-    if (kv.first != "algorithm") continue;
-    algo_->load_state(kv.second);
-    actor_ = algo_->make_actor(tgrl::PolicyId::Main);
-    have_episode_ = acted_ = false;
-    loaded_path_ = path;
-    return;
-  }
-  throw std::runtime_error(path + ": no 'algorithm' section (expected a snapshot.tgrl or checkpoint.tgrl)");
+  const std::string* state = tgrl::find_section(sections, "algorithm");
+  if (!state) throw std::runtime_error(path + ": no 'algorithm' section (expected a snapshot.tgrl or checkpoint.tgrl)");
+  algo_->load_state(*state);
+  actor_ = algo_->make_actor(tgrl::PolicyId::Main);
+  have_episode_ = acted_ = false;
+  loaded_path_ = path;
 }
 
 void PolicyNode::on_snapshot(const tgrl::PolicySnapshot::ConstPtr& msg) {
