@@ -1,6 +1,6 @@
 # TGRL on hand_pen: the touch-only student (92 touch values, joint angles and velocities, previous
 # action, goal) guided by the SAC teacher trained on the privileged observation
-# (config/hand_pen/teacher.yaml -> config/hand_pen/teacher_policy.pt). The paper's alpha 3,
+# (config/hand_pen/teacher_policy_v4.pt: teacher.yaml, then the 2.0 rad step of teacher_pi.yaml). The paper's alpha 3,
 # lambda_init 9, mu 3e-3, entropy 0.01, LSTM 128, action embedding 16, windows of 30 steps; the
 # networks and the budget are scaled to a 2-core CPU (a TGRL update at the paper's MLP and batch 128
 # takes ~1 s here; with these settings ~0.14 s).
@@ -11,7 +11,7 @@ env:
   goal_max_angle: 1.0   # the same difficulty as the teacher (README: the difficulty knob)
 teacher:
   name: policy
-  path: config/hand_pen/teacher_policy.pt
+  path: config/hand_pen/teacher_policy_v4.pt   # v4 (README: "Teacher v4"); the tables before session 31 used v2, teacher_policy.pt
 algo:
   name: tgrl
   alpha: 3.0
@@ -24,8 +24,8 @@ algo:
   estimator: monte_carlo
   # The iteration's D is stepped once per gradient update (50 here), the rate of the gridworld
   # runs. Measured (README, Shadow Hand, session 16): lambda reaches 0 (c = alpha = 3) by ~44k env
-  # steps; 0.49 mean success over seeds 0-2 at 100k. `iteration` (one step per iteration, the
-  # runs before session 16) moves lambda by ~0.4 in 100k env steps, c stays ~0.3: 0.20.
+  # steps; 0.49 mean success over seeds 0-2 at 100k (teacher v2). `iteration` (one step per iteration, the
+  # runs before session 16) moves lambda by ~0.4 in 100k env steps, c stays ~0.3: 0.20 (v2).
   lambda_step: update
   gamma: 0.9
   tau: 0.005

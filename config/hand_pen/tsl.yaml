@@ -7,7 +7,7 @@ env:
   goal_max_angle: 1.0   # the same difficulty as the teacher (README: the difficulty knob)
 teacher:
   name: policy
-  path: config/hand_pen/teacher_policy.pt
+  path: config/hand_pen/teacher_policy_v4.pt   # v4 (README: "Teacher v4"); the tables before session 31 used v2, teacher_policy.pt
 algo:
   name: tsl
   loss: supervised

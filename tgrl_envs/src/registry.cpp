@@ -40,7 +40,7 @@ const TeacherRegistry& teacher_registry() {
     });
     // A SAC policy trained on the privileged observation (config/hand_pen/teacher.yaml).
     r.add("hand_pen/policy", [](const Env& env, ConfigReader& c) {
-      const std::string path = c.get_string("path", "config/hand_pen/teacher_policy.pt");
+      const std::string path = c.get_string("path", "config/hand_pen/teacher_policy_v4.pt");
       PolicyTeacherOptions o;
       o.std_floor = c.get_double("std_floor", o.std_floor, 1e-6, 10.0);
       o.deterministic = c.get_bool("deterministic", o.deterministic);
