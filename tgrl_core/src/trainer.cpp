@@ -481,8 +481,7 @@ void Trainer::save_checkpoint(const std::string& path) const {
 
 void Trainer::load_checkpoint(const std::string& path) {
   auto sections = read_checkpoint(path);
-  auto get = [&](const std::string& k) -> const std::string& { return get_section(sections, k, path); };
-  std::istringstream st(get("trainer"));
+  std::istringstream st(get_section(sections, "trainer", path));
   TrainerCounters c;
   double wall_saved = 0;
   int64_t budget_saved = 0;
@@ -496,19 +495,17 @@ void Trainer::load_checkpoint(const std::string& path) {
   updates_ = c.updates;
   wall_offset_ = wall_saved;
   start_time_ = now_s();
-  algo_->load_state(get("algorithm"));
-  metrics_csv_ = get("metrics");
-  bool has_buffer = false;
-  stats_csv_.clear();  // optional: checkpoints written before stats.csv existed have none
-  for (auto& kv : sections)
-    if (kv.first == "buffer") {
-      std::istringstream bs(kv.second);
-      buffer_.load(bs);
-      has_buffer = true;
-    } else if (kv.first == "stats") {
-      stats_csv_ = kv.second;
-    }
-  if (!has_buffer && log) log("warning: checkpoint has no replay buffer; resuming with an empty one (not exact)");
+  algo_->load_state(get_section(sections, "algorithm", path));
+  metrics_csv_ = get_section(sections, "metrics", path);
+  const std::string* stats = find_section(sections, "stats");  // none in checkpoints older than stats.csv
+  stats_csv_ = stats ? *stats : std::string();
+  const std::string* buffer = find_section(sections, "buffer");
+  if (buffer) {
+    std::istringstream bs(*buffer);
+    buffer_.load(bs);
+  } else if (log) {
+    log("warning: checkpoint has no replay buffer; resuming with an empty one (not exact)");
+  }
   if (!out_dir_.empty()) {
     write_file_atomic(out_dir_ + "/metrics.csv", metrics_csv_);
     if (!stats_csv_.empty()) write_file_atomic(out_dir_ + "/stats.csv", stats_csv_);
