@@ -185,6 +185,41 @@ TEST(HandPen, PrivilegedGoalSpaceRecomputesTheEnvsReward) {
   EXPECT_FALSE(shared_env().goal_space().valid());  // touch-only: no pen pose to relabel from
 }
 
+TEST(HandPen, AxisFeaturesAreTheRewardsGeometry) {
+  HandPenConfig cfg;
+  cfg.privileged = true;
+  cfg.axis_features = true;
+  cfg.max_steps = 5;
+  HandPen env(cfg);
+  const int64_t base = shared_env().student_obs_spec().size() + HandPen::kPrivilegedSize;
+  EXPECT_EQ(env.teacher_obs_spec().size(), base + HandPen::kAxisFeatureSize);
+  EXPECT_EQ(env.student_obs_spec().size(), env.teacher_obs_spec().size());  // privileged learner
+  // The goal-dependent values would go stale under a relabelled goal quaternion: no goal space.
+  EXPECT_FALSE(env.goal_space().valid());
+  Observation o = env.reset(4);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+  Eigen::Vector3d b0;
+  for (int t = 0; t < 5; ++t) {
+    const float* f = o.teacher.data() + base;
+    const Eigen::Vector3d a(f[0], f[1], f[2]), b(f[3], f[4], f[5]), c(f[6], f[7], f[8]);
+    EXPECT_NEAR(a.norm(), 1.0, 1e-5);
+    EXPECT_NEAR(b.norm(), 1.0, 1e-5);
+    EXPECT_NEAR((a.cross(b) - c).norm(), 0.0, 1e-5);
+    EXPECT_NEAR(f[9], a.dot(b), 1e-5);
+    // The angle between the two axes is the distance the reward uses.
+    EXPECT_NEAR(std::atan2(c.norm(), f[9]), env.distance(), 1e-4);
+    // The goal stays put during an episode; the pen's axis moves.
+    if (t == 0) b0 = b;
+    EXPECT_NEAR((b - b0).norm(), 0.0, 1e-6);
+    Vec act(20);
+    for (auto& x : act) x = u(rng);
+    o = env.step(act).obs;
+  }
+  // Off (the default): the layout the shipped teachers were trained on.
+  EXPECT_EQ(shared_env().teacher_obs_spec().size(), base);
+}
+
 TEST(HandPen, GoalKnobBoundsTheInitialDistance) {
   HandPenConfig cfg;
   cfg.goal_max_angle = 0.2;

@@ -49,6 +49,7 @@ HandPenConfig HandPenConfig::from(ConfigReader& r) {
   c.drop_height = r.get_double("drop_height", c.drop_height, 0.001, 1.0);
   c.drop_penalty = r.get_double("drop_penalty", c.drop_penalty, 0.0, 1e6);
   c.privileged = r.get_enum("observe", "student", {"student", "privileged"}) == "privileged";
+  c.axis_features = r.get_bool("axis_features", c.axis_features);
   return c;
 }
 
@@ -214,7 +215,7 @@ std::vector<std::pair<std::string, double>> HandPen::episode_info() const {
 
 GoalSpace HandPen::goal_space() const {
   GoalSpace g;
-  if (!cfg_.privileged) return g;
+  if (!cfg_.privileged || cfg_.axis_features) return g;
   const int64_t s = student_size_;
   g.size = 4;
   g.achieved_offset = s + 3;  // after the pen position (see observe())
@@ -264,6 +265,14 @@ Observation HandPen::observe() const {
     ob.teacher.push_back(static_cast<float>(std::clamp(v[k] / kPenVelUnit, -kVelClip, kVelClip)));
   for (int k = 3; k < 6; ++k) ob.teacher.push_back(static_cast<float>(std::clamp(v[k], -kVelClip, kVelClip)));
   for (double g : goal_) ob.teacher.push_back(static_cast<float>(g));
+  if (cfg_.axis_features) {
+    const Eigen::Vector3d ax(pen_axis_[0], pen_axis_[1], pen_axis_[2]);
+    const Eigen::Vector3d a = to_eigen(pen_quat()) * ax, b = to_eigen(goal_) * ax;
+    const Eigen::Vector3d c = a.cross(b);
+    for (const Eigen::Vector3d* v : {&a, &b, &c})
+      for (int k = 0; k < 3; ++k) ob.teacher.push_back(static_cast<float>((*v)[k]));
+    ob.teacher.push_back(static_cast<float>(a.dot(b)));
+  }
   if (cfg_.privileged) ob.student = ob.teacher;
   return ob;
 }

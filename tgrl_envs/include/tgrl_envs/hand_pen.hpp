@@ -10,7 +10,8 @@
 // The goal is a command (Gym's desired_goal, which the paper's HER agents also see), not state.
 // Teacher observation: the student's, then the pen position as the offset from its start in
 // units of 2 cm (3), pen quaternion wxyz (4), pen linear velocity in units of 0.1 m/s and angular
-// velocity in rad/s (6, clipped to +-10), goal quaternion (4).
+// velocity in rad/s (6, clipped to +-10), goal quaternion (4); with `axis_features`, then the pen's
+// axis and the goal's axis in the world frame (3 + 3), their cross product (3) and dot product (1).
 // Reward: -d, d = the angle between the pen's axis and the goal's axis (the rotation distance
 // with the rotation about the pen's symmetry axis removed). Success: d < success_threshold at
 // the last step (Gym's convention). A pen that falls off the palm ends the episode (terminated,
@@ -54,6 +55,13 @@ struct HandPenConfig {
   /// `observe`: student (touch + joints, the default) | privileged (the student observation is the
   /// teacher's: how the SAC teacher is trained, config/hand_pen/teacher.yaml).
   bool privileged = false;
+  /// `axis_features`: append to the teacher observation what the reward is a function of, in a
+  /// form without the quaternions' ambiguities: the pen's axis and the goal's axis as world unit
+  /// vectors, their cross product (the rotation that aligns them, |.| = sin d) and their dot
+  /// product (cos d). The quaternions already there also vary with the pen's spin about its own
+  /// axis and with their sign, which the reward ignores. Off by default (the shipped teachers
+  /// were trained without them; a teacher's observation size must match).
+  bool axis_features = false;
   static HandPenConfig from(ConfigReader& r);
 };
 
@@ -67,12 +75,15 @@ class HandPen : public Env {
   /// Values the teacher observation adds to the student's: pen position, quaternion, linear and
   /// angular velocity, goal quaternion.
   static constexpr int kPrivilegedSize = 3 + 4 + 6 + 4;
+  /// Values `axis_features` adds after them.
+  static constexpr int kAxisFeatureSize = 3 + 3 + 3 + 1;
+  int privileged_size() const { return kPrivilegedSize + (cfg_.axis_features ? kAxisFeatureSize : 0); }
 
   std::string name() const override { return "hand_pen"; }
   ObsSpec student_obs_spec() const override {
-    return {{cfg_.privileged ? student_size_ + kPrivilegedSize : student_size_}};
+    return {{cfg_.privileged ? student_size_ + privileged_size() : student_size_}};
   }
-  ObsSpec teacher_obs_spec() const override { return {{student_size_ + kPrivilegedSize}}; }
+  ObsSpec teacher_obs_spec() const override { return {{student_size_ + privileged_size()}}; }
   ActionSpec action_spec() const override;
   int max_steps() const override { return cfg_.max_steps; }
   Observation reset(uint64_t seed) override;
@@ -82,7 +93,8 @@ class HandPen : public Env {
   std::vector<std::pair<std::string, double>> episode_info() const override;
   /// With `observe: privileged`: the goal quaternion (at the end, and in the student part when
   /// `student_goal`), the pen quaternion as the achieved goal, reward -axis_distance. The student
-  /// observation holds no pen pose, so it has no goal space (invalid).
+  /// observation holds no pen pose, so it has no goal space (invalid); neither has one with
+  /// `axis_features`, whose goal-dependent values a relabelled goal quaternion would leave stale.
   GoalSpace goal_space() const override;
 
   /// The distance the reward uses (see the header comment), for quaternions wxyz of the pen body;
