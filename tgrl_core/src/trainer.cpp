@@ -74,7 +74,8 @@ ReplayConfig with_goals(ReplayConfig rc, const Env& env) {
     if (!rc.goals.valid())
       throw std::invalid_argument("train.her_ratio: env '" + env.name() +
                                   "' has no goal space in its learner observation (hindsight relabelling needs the goal "
-                                  "and the achieved goal there, e.g. hand_pen with env.observe: privileged and env.axis_features: false)");
+                                  "and the achieved goal there, e.g. hand_pen with env.observe: privileged and "
+                                  "env.axis_features: false)");
   }
   return rc;
 }
