@@ -435,6 +435,76 @@ TEST(ContinuousSac, ConfigIsValidated) {
   EXPECT_THROW(make(algo_yaml("name: rl"), 0, no_bounds), ConfigError);
 }
 
+TEST(ContinuousSac, InitPolicyWithNewInputsActsAsTheSavedActor) {
+  // A policy saved for kDim inputs starts an actor with kDim + 3 (init_policy_new_inputs: 3):
+  // whatever the three new inputs hold, it acts as the saved one on the first kDim.
+  set_compute_threads(1);
+  const auto path = (fs::temp_directory_path() / "tgrl_init_policy_widen.pt").string();
+  auto src = make(algo_yaml("name: rl"), 2);
+  std::mt19937_64 rng(5);
+  ReplayBuffer buf = toy_buffer(rng);
+  for (int u = 0; u < 10; ++u) src->update(buf.sample(4, 0.9, rng));
+  src->save_policy(path);
+  auto wide = [&](const std::string& y, uint64_t seed = 7) {
+    YAML::Node cfg = YAML::Load(y);
+    return make_algorithm({ObsSpec{{kDim + 3}}, box(), seed}, ConfigReader(cfg, "test"));
+  };
+  auto run = [](Algorithm& a, PolicyId p, const std::vector<float>& extra) {
+    auto actor = a.make_actor(p);
+    std::mt19937_64 r(0);
+    Vec out;
+    for (int t = 0; t < 4; ++t) {  // recurrent: a few steps of one episode
+      Vec o{0.3f * t - 0.4f, 0.2f - 0.1f * t};
+      o.insert(o.end(), extra.begin(), extra.end());
+      for (float x : actor->act(o, true, r)) out.push_back(x);
+    }
+    return out;
+  };
+  const Vec want = run(*src, PolicyId::Main, {});
+  auto b = wide(algo_yaml("name: tgrl, init_policy: '" + path + "', init_policy_new_inputs: 3"));
+  for (const std::vector<float>& extra : {std::vector<float>{0, 0, 0}, {1.5f, -2.f, 0.7f}}) {
+    const Vec got = run(*b, PolicyId::Main, extra), got_aux = run(*b, PolicyId::Aux, extra);
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < want.size(); ++i) {
+      EXPECT_NEAR(got[i], want[i], 1e-5) << i;
+      EXPECT_NEAR(got_aux[i], want[i], 1e-5) << i;
+    }
+  }
+  // Learning can then give the new inputs weight.
+  ReplayBuffer wbuf(kDim + 3, kDim, 2 * kDim, {});
+  for (int e = 0; e < 4; ++e) {
+    Episode ep;
+    for (int t = 0; t <= 3; ++t) {
+      for (int k = 0; k < kDim + 3; ++k) ep.obs.push_back(0.1f * (t + k) - 0.2f * e);
+      ep.teacher.insert(ep.teacher.end(), {0.f, 0.f, 0.2f, 0.2f});
+      if (t < 3) {
+        for (int k = 0; k < kDim; ++k) ep.actions.push_back(0.1f * k);
+        ep.rewards.push_back(0.5f * t - e);
+      }
+    }
+    ep.truncated = true;
+    ep.policy = e % 2 ? PolicyId::Aux : PolicyId::Main;
+    wbuf.add(ep);
+  }
+  for (int u = 0; u < 5; ++u) b->update(wbuf.sample(4, 0.9, rng));
+  EXPECT_NE(run(*b, PolicyId::Main, {0, 0, 0}), run(*b, PolicyId::Main, {1.5f, -2.f, 0.7f}));
+
+  auto msg = [&](const std::string& y) -> std::string {
+    try {
+      wide(y);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string p = "init_policy: '" + path + "'";
+  // The wrong count, no count (the observations then differ), or a count without a policy.
+  EXPECT_NE(msg(algo_yaml("name: rl, " + p + ", init_policy_new_inputs: 2")).find("init_policy_new_inputs"),
+            std::string::npos);
+  EXPECT_NE(msg(algo_yaml("name: rl, " + p)).find("observations of shape"), std::string::npos);
+  EXPECT_NE(msg(algo_yaml("name: rl, init_policy_new_inputs: 3")).find("needs init_policy"), std::string::npos);
+}
+
 TEST(ContinuousSac, InitPolicyStartsTheActorsAndTheWarmupHoldsThem) {
   set_compute_threads(1);
   const auto path = (fs::temp_directory_path() / "tgrl_init_policy.pt").string();

@@ -45,6 +45,8 @@ ContinuousSacConfig ContinuousSacConfig::from(ConfigReader& r) {
   c.estimator_samples = r.get_int("estimator_samples", c.estimator_samples, 1, 256);
   c.independent_twins = r.get_enum("critic_heads", "independent", {"independent", "shared"}) == "independent";
   c.init_policy = r.get_string("init_policy", "");
+  c.init_policy_new_inputs = r.get_int("init_policy_new_inputs", 0, 0, int64_t{1} << 20);
+  if (c.init_policy_new_inputs > 0 && c.init_policy.empty()) r.fail("init_policy_new_inputs", "needs init_policy");
   c.actor_warmup_updates = r.get_int("actor_warmup_updates", 0, 0, int64_t{1} << 40);
   return c;
 }
@@ -225,7 +227,16 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
       throw InitPolicyError(e.what());
     }
   }();
-  if (const std::string why = actor_file_mismatch(m, ctx_.obs, "this run's observation", ctx_.action); !why.empty())
+  const int64_t extra = cfg_.init_policy_new_inputs;
+  if (extra > 0) {
+    if (ctx_.obs.is_image() || m.obs.is_image())
+      throw fail("init_policy_new_inputs needs flat observations, not images");
+    if (m.obs.size() + extra != ctx_.obs.size())
+      throw fail("saved for " + std::to_string(m.obs.size()) + " observation values; this run has " +
+                 std::to_string(ctx_.obs.size()) + ", not that plus init_policy_new_inputs = " + std::to_string(extra));
+  }
+  const ObsSpec& expected = extra > 0 ? m.obs : ctx_.obs;  // the action space is checked either way
+  if (const std::string why = actor_file_mismatch(m, expected, "this run's observation", ctx_.action); !why.empty())
     throw fail(why);
   const NetConfig& a = m.net;
   const NetConfig& b = cfg_.net;
@@ -234,9 +245,19 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
     throw fail("its network (net: recurrent, lstm, obs_embed, action_embed, mlp) differs from this config's");
   if (m.log_std_min != cfg_.log_std_min || m.log_std_max != cfg_.log_std_max)
     throw fail("its log_std bounds differ from this config's log_std_min / log_std_max");
-  // Same observation, action and network config, so the same architecture: copy in order.
-  hard_update(*nets_.pi, *src);
-  if (nets_.pi_aux) hard_update(*nets_.pi_aux, *src);
+  // Same action and network config (and observation, or it plus `extra` inputs at the end).
+  auto copy = [&](torch::nn::Module& dst) {
+    try {
+      if (extra > 0)
+        widen_update(dst, *src);
+      else
+        hard_update(dst, *src);
+    } catch (const std::invalid_argument& e) {
+      throw fail(e.what());
+    }
+  };
+  copy(*nets_.pi);
+  if (nets_.pi_aux) copy(*nets_.pi_aux);
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {

@@ -51,6 +51,11 @@ struct ContinuousSacConfig : SacCommonConfig {
   /// buffer start fresh, so actor_warmup_updates (critic-only updates before the actors move) lets
   /// the new critics fit the loaded policy before it follows their gradients.
   std::string init_policy;
+  /// init_policy_new_inputs: this run's (flat) observation has this many values more than the
+  /// policy file's, appended at its end (e.g. 10 for env.axis_features on a teacher trained
+  /// without them). Their first-layer weights start at zero, so the loaded actor acts exactly as
+  /// saved until learning gives them weight. 0 (default): the observations must match.
+  int64_t init_policy_new_inputs = 0;
   int64_t actor_warmup_updates = 0;
   /// The paper's Shadow Hand settings: entropy 0.01, no random actions, soft values (SAC), LSTM 128,
   /// observation embedding 128, action embedding 16, MLP [512, 256, 128].

@@ -150,6 +150,27 @@ void soft_update(torch::nn::Module& target, const torch::nn::Module& source, dou
 
 void hard_update(torch::nn::Module& target, const torch::nn::Module& source) { soft_update(target, source, 1.0); }
 
+void widen_update(torch::nn::Module& target, const torch::nn::Module& source) {
+  torch::NoGradGuard ng;
+  const auto sp = source.named_parameters();
+  auto tp = target.named_parameters();
+  if (tp.size() != sp.size()) throw std::invalid_argument("widen_update: the two networks have different parameters");
+  for (auto& item : tp) {
+    const torch::Tensor* s = sp.find(item.key());
+    if (!s) throw std::invalid_argument("widen_update: the source has no parameter '" + item.key() + "'");
+    torch::Tensor& t = item.value();
+    if (t.sizes() == s->sizes()) {
+      t.copy_(*s);
+      continue;
+    }
+    const bool obs_layer = item.key() == "cur_fc.weight" || item.key() == "obs_fc.weight";
+    if (!obs_layer || t.dim() != 2 || s->dim() != 2 || t.size(0) != s->size(0) || t.size(1) < s->size(1))
+      throw std::invalid_argument("widen_update: parameter '" + item.key() + "' differs in shape beyond extra inputs");
+    t.zero_();
+    t.narrow(1, 0, s->size(1)).copy_(*s);
+  }
+}
+
 torch::Tensor to_tensor(const Vec& v, std::vector<int64_t> shape) {
   return torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32).clone();
 }

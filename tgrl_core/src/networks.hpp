@@ -73,6 +73,11 @@ TORCH_MODULE(SeqNet);
 /// Polyak averaging: target <- (1 - tau) target + tau source.
 void soft_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
 void hard_update(torch::nn::Module& target, const torch::nn::Module& source);
+/// hard_update for a target whose observation layers (`cur_fc`, `obs_fc`) take more inputs than the
+/// source's: those weights get the source's columns first and zeros for the extra inputs, so the
+/// target computes what the source does whatever the extra inputs hold; every other parameter is
+/// copied. Throws std::invalid_argument for any other difference in names or shapes.
+void widen_update(torch::nn::Module& target, const torch::nn::Module& source);
 
 /// Tensor view of a float vector (copied, so the source may go away).
 torch::Tensor to_tensor(const Vec& v, std::vector<int64_t> shape);
