@@ -25,12 +25,28 @@ PKGS=(
   python3-pil  # rviz_replay.test saves the Xvfb screen as PNG
   python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs  # scripts/touch_markers.py, rostests
 )
-$SUDO apt-get update -qq
+# On a fresh machine another apt (unattended-upgrades, cloud-init, a second copy of this script) may
+# hold the locks for a while. install waits for the dpkg lock (DPkg::Lock::Timeout); update has no
+# such option for the package lists lock, so it is retried while that lock is the reason, up to
+# ~10 minutes. Any other failure stops the script at once.
+for ((try = 1; ; try++)); do
+  if out=$($SUDO apt-get update -qq 2>&1); then
+    [[ -z $out ]] || echo "$out"
+    break
+  fi
+  if ! grep -q "Could not get lock" <<<"$out" || ((try >= 120)); then
+    echo "$out" >&2
+    echo "[install_deps.sh] apt-get update failed" >&2
+    exit 1
+  fi
+  ((try > 1)) || echo "[install_deps.sh] another apt holds the package lists lock; waiting for it" >&2
+  sleep 5
+done
 # Only ask apt for what is not installed yet (fast re-runs).
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  $SUDO apt-get install -y -qq --no-install-recommends -o DPkg::Lock::Timeout=600 "${missing[@]}"
 fi
