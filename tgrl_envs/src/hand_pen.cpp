@@ -28,6 +28,11 @@ Eigen::Quaterniond to_eigen(const std::array<double, 4>& q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
 }
 std::array<double, 4> from_eigen(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+// The pen's symmetry axis (`axis`, in its body frame) in the world, for the body orientation q:
+// what the reward compares (axis_distance) and what axis_features observes.
+Eigen::Vector3d world_axis(const std::array<double, 4>& q, const std::array<double, 3>& axis) {
+  return to_eigen(q) * Eigen::Vector3d(axis[0], axis[1], axis[2]).normalized();
+}
 
 }  // namespace
 
@@ -92,8 +97,7 @@ ActionSpec HandPen::action_spec() const {
 
 double HandPen::axis_distance(const std::array<double, 4>& q_a, const std::array<double, 4>& q_b,
                               const std::array<double, 3>& axis) {
-  const Eigen::Vector3d ax = Eigen::Vector3d(axis[0], axis[1], axis[2]).normalized();
-  const Eigen::Vector3d a = to_eigen(q_a) * ax, b = to_eigen(q_b) * ax;
+  const Eigen::Vector3d a = world_axis(q_a, axis), b = world_axis(q_b, axis);
   // atan2 of |a x b| and a.b is accurate near 0 and pi, unlike acos.
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
@@ -266,8 +270,7 @@ Observation HandPen::observe() const {
   for (int k = 3; k < 6; ++k) ob.teacher.push_back(static_cast<float>(std::clamp(v[k], -kVelClip, kVelClip)));
   for (double g : goal_) ob.teacher.push_back(static_cast<float>(g));
   if (cfg_.axis_features) {
-    const Eigen::Vector3d ax(pen_axis_[0], pen_axis_[1], pen_axis_[2]);
-    const Eigen::Vector3d a = to_eigen(pen_quat()) * ax, b = to_eigen(goal_) * ax;
+    const Eigen::Vector3d a = world_axis(pen_quat(), pen_axis_), b = world_axis(goal_, pen_axis_);
     const Eigen::Vector3d c = a.cross(b);
     for (const Eigen::Vector3d* v : {&a, &b, &c})
       for (int k = 0; k < 3; ++k) ob.teacher.push_back(static_cast<float>((*v)[k]));
