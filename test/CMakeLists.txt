@@ -79,3 +79,20 @@ add_test(NAME teacher_eval_tool COMMAND bash -c
    $t --config $c --episodes 200 | grep -q 'success 1.0000'; \
    $t --config $c --episodes 200 teacher.slip=0.12 | grep -q 'success 0\\.[2-5]'; \
    ! $t --config $c teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt")
+
+# scripts/pick_policy: scores each kept policy_<env_steps>.pt (two shipped hand teachers here) on
+# selection episodes, picks one, scores the pick on other episodes and writes pick.json; a folder
+# without snapshots and equal seed bases are refused.
+add_test(NAME pick_policy_tool COMMAND bash -c
+  "set -e; rm -rf pk; mkdir pk; c=${PROJECT_SOURCE_DIR}/config/hand_pen; \
+   cp $c/teacher_policy_v3.pt pk/policy_100.pt; cp $c/teacher_policy_v4.pt pk/policy_200.pt; \
+   p=${PROJECT_SOURCE_DIR}/scripts/pick_policy; o='--config '$c'/tgrl.yaml --bin $<TARGET_FILE:tgrl_teacher_eval>'; \
+   /usr/bin/python3 $p pk --episodes 3 --test-episodes 2 $o env.goal_max_angle=0.5 > out.txt; \
+   grep -q '^| 100 | ' out.txt; grep -q '^| 200 | ' out.txt; grep -q '^test: success ' out.txt; \
+   /usr/bin/python3 -c \"import json; d=json.load(open('pk/pick.json')); \
+assert d['pick'] in ('policy_100.pt', 'policy_200.pt'), d; assert len(d['selection']) == 2; \
+assert d['test']['episodes'] == 2 and d['test']['seed_base'] == 11000000, d; \
+assert all(r['episodes'] == 3 and r['seed_base'] == 7000000 for r in d['selection']); \
+assert d['overrides'] == ['env.goal_max_angle=0.5']\"; \
+   mkdir -p empty; ! /usr/bin/python3 $p empty $o 2>err.txt; grep -q 'keep_policies' err.txt; \
+   ! /usr/bin/python3 $p pk --pick-seed-base 5 --test-seed-base 5 $o 2>err.txt; grep -q 'must differ' err.txt")

@@ -613,6 +613,44 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   EXPECT_NE(probe(*a.trainer), probe(*c.trainer));
 }
 
+TEST(Checkpoint, KeepPoliciesKeepsEachCheckpointsPolicyByEnvStep) {
+  const auto path = write_tmp("tgrl_keep.yaml", kTinyRun);
+  const auto dir = (fs::temp_directory_path() / "tgrl_keep_policies").string();
+  const auto plain = (fs::temp_directory_path() / "tgrl_keep_policies_off").string();
+  fs::remove_all(dir);
+  fs::remove_all(plain);
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  auto a = build_run_from_file(path, {"train.env_steps=100000", "train.keep_policies=true"}, dir, nullptr);
+  a.trainer->log = nullptr;
+  std::vector<int64_t> steps;
+  std::vector<std::string> kept;
+  for (int i = 1; i <= 4; ++i) {
+    a.trainer->iterate();
+    if (i % 2) continue;  // checkpoint_every: 2
+    steps.push_back(a.trainer->env_steps());
+    const std::string p = dir + "/policies/policy_" + std::to_string(steps.back()) + ".pt";
+    ASSERT_TRUE(fs::exists(p)) << p;
+    EXPECT_EQ(slurp(p), slurp(dir + "/policy.pt"));  // the checkpoint's policy, byte for byte
+    kept.push_back(slurp(p));
+  }
+  ASSERT_LT(steps[0], steps[1]);
+  EXPECT_NE(kept[0], kept[1]);  // the earlier snapshot is kept, not overwritten
+  EXPECT_EQ(slurp(dir + "/policies/policy_" + std::to_string(steps[0]) + ".pt"), kept[0]);
+  int n = 0;
+  for (const auto& f : fs::directory_iterator(dir + "/policies")) n += f.path().extension() == ".pt";
+  EXPECT_EQ(n, 2);  // nothing else there (no temporaries)
+  // off by default: policy.pt only
+  auto b = build_run_from_file(path, {"train.env_steps=100000"}, plain, nullptr);
+  b.trainer->log = nullptr;
+  for (int i = 0; i < 2; ++i) b.trainer->iterate();
+  EXPECT_TRUE(fs::exists(plain + "/policy.pt"));
+  EXPECT_FALSE(fs::exists(plain + "/policies"));
+  EXPECT_NE(error_of(kTinyRun, {"train.keep_policies=sometimes"}), "");
+}
+
 TEST(RunInfo, EveryStartIsRecordedWithItsConfigAndKernelVariables) {
   const auto path = write_tmp("tgrl_run_info.yaml", kTinyRun);
   const auto dir = (fs::temp_directory_path() / "tgrl_run_info").string();

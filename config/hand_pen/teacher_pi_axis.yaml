@@ -38,5 +38,6 @@ train:
   final_eval_episodes: 100
   checkpoint_every: 25
   checkpoint_buffer: true
+  keep_policies: true       # policies/policy_<env_steps>.pt at each checkpoint, for scripts/pick_policy
   buffer_steps: 1000000
   her_ratio: 0.0         # off: axis_features leaves no goal space to relabel

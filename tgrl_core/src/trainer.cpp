@@ -32,6 +32,7 @@ TrainConfig TrainConfig::from(ConfigReader r) {
   c.final_eval_episodes = r.get_int("final_eval_episodes", c.final_eval_episodes, 1, 1 << 20);
   c.checkpoint_every = r.get_int("checkpoint_every", c.checkpoint_every, 0, 1 << 24);
   c.checkpoint_buffer = r.get_bool("checkpoint_buffer", c.checkpoint_buffer);
+  c.keep_policies = r.get_bool("keep_policies", c.keep_policies);
   c.target_success = r.get_double("target_success", c.target_success, 0.0, 1.0);
   c.stop_at_target = r.get_bool("stop_at_target", c.stop_at_target);
   c.collectors = r.get_int("collectors", c.collectors, 1, 256);
@@ -330,7 +331,7 @@ bool Trainer::iterate() {
   }
   if (!out_dir_.empty() && cfg_.checkpoint_every > 0 && iterations_ % cfg_.checkpoint_every == 0) {
     save_checkpoint(checkpoint_path());
-    save_policy(out_dir_ + "/policy.pt");
+    save_policies();
     checkpointed_ = true;
   }
   return env_steps_ < cfg_.env_steps;
@@ -451,7 +452,7 @@ void Trainer::run() {
   }
   if (!out_dir_.empty()) {
     save_checkpoint(checkpoint_path());
-    save_policy(out_dir_ + "/policy.pt");
+    save_policies();
     write_final(ev);
   }
 }
@@ -460,6 +461,16 @@ void Trainer::save_policy(const std::string& path) const {
   const std::string tmp = path + ".tmp";
   algo_->save_policy(tmp);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": rename failed");
+}
+
+void Trainer::save_policies() const {
+  save_policy(out_dir_ + "/policy.pt");
+  if (!cfg_.keep_policies) return;
+  // a byte copy of policy.pt (a second save would differ: the archive names its file), then a rename
+  const std::string kept = out_dir_ + "/policies/policy_" + std::to_string(env_steps_) + ".pt";
+  fs::create_directories(out_dir_ + "/policies");
+  fs::copy_file(out_dir_ + "/policy.pt", kept + ".tmp", fs::copy_options::overwrite_existing);
+  fs::rename(kept + ".tmp", kept);
 }
 
 void Trainer::save_checkpoint(const std::string& path) const {

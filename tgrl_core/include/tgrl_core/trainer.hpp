@@ -29,6 +29,10 @@ struct TrainConfig {
   int64_t final_eval_episodes = 100; // deterministic episodes of the final evaluation
   int64_t checkpoint_every = 10;     // iterations between checkpoints (0: only at the end)
   bool checkpoint_buffer = true;     // store the replay buffer too (needed for an exact resume)
+  /// Keep each checkpoint's deployable policy as `<out>/policies/policy_<env_steps>.pt` besides
+  /// rewriting `policy.pt`: a run's snapshots, to pick a policy afterwards on episodes of one's
+  /// own (scripts/pick_policy) instead of taking the last one.
+  bool keep_policies = false;
   double target_success = 0.95;      // report env steps and wall time to this eval success
   bool stop_at_target = false;       // end training at the first evaluation reaching the target
   /// Environments collecting each iteration's episodes in parallel threads (1: serial, the
@@ -112,6 +116,8 @@ class Trainer {
   };
   std::vector<Collector> collectors_;
   void write_final(const EvalResult& ev);
+  /// policy.pt, and with keep_policies a copy of it under policies/ named by the env step.
+  void save_policies() const;
   double wall() const;
   TrainConfig cfg_;
   std::unique_ptr<Env> env_, eval_env_;
