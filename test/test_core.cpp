@@ -441,6 +441,10 @@ algo: {name: tgrl, net: {lstm: 16, mlp: [16]}}
 train: {env_steps: 400, episodes_per_iter: 4, updates_per_iter: 3, batch: 4, start_episodes: 2,
         eval_every: 2, eval_episodes: 2, final_eval_episodes: 2, checkpoint_every: 2}
 )";
+std::string slurp(const std::string& path) {  // a whole file, byte for byte
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
 std::string error_of(const std::string& yaml, const std::vector<std::string>& ov = {}) {
   const auto path = write_tmp("tgrl_cfg_test.yaml", yaml);
   try {
@@ -595,10 +599,6 @@ TEST(Checkpoint, ResumeContinuesExactly) {
   EXPECT_EQ(probe(*a.trainer), probe(*b.trainer));  // bitwise equal networks
   // stats.csv: every update statistic, averaged over the iteration, at each metrics row (2 and 4);
   // the resumed run has the same file (its first row came back from the checkpoint).
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-  };
   const std::string stats_a = slurp(dir_a + "/stats.csv");
   EXPECT_EQ(stats_a.rfind("env_steps,updates,key,value\n", 0), 0u) << stats_a;
   EXPECT_NE(stats_a.find(",6,q_gap,"), std::string::npos) << stats_a;   // iteration 2: updates 4-6
@@ -619,10 +619,6 @@ TEST(Checkpoint, KeepPoliciesKeepsEachCheckpointsPolicyByEnvStep) {
   const auto plain = (fs::temp_directory_path() / "tgrl_keep_policies_off").string();
   fs::remove_all(dir);
   fs::remove_all(plain);
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-  };
   auto a = build_run_from_file(path, {"train.env_steps=100000", "train.keep_policies=true"}, dir, nullptr);
   a.trainer->log = nullptr;
   std::vector<int64_t> steps;
