@@ -155,6 +155,19 @@ double mean_error(Algorithm& a) {
   return err;
 }
 
+// Deterministic actions of one policy over a few steps of one episode (recurrent), the
+// observation {0.3 t - 0.4, 0.2 - 0.1 t} followed by `extra` (for widened actors).
+Vec deterministic_actions(Algorithm& a, PolicyId p, const std::vector<float>& extra = {}) {
+  auto actor = a.make_actor(p);
+  std::mt19937_64 r(0);
+  Vec out;
+  for (int t = 0; t < 4; ++t) {
+    Vec o{0.3f * t - 0.4f, 0.2f - 0.1f * t};
+    o.insert(o.end(), extra.begin(), extra.end());
+    for (float x : actor->act(o, true, r)) out.push_back(x);
+  }
+  return out;
+}
 }  // namespace
 
 // ---------------------------------------------------------------- learning
@@ -449,21 +462,11 @@ TEST(ContinuousSac, InitPolicyWithNewInputsActsAsTheSavedActor) {
     YAML::Node cfg = YAML::Load(y);
     return make_algorithm({ObsSpec{{kDim + 3}}, box(), seed}, ConfigReader(cfg, "test"));
   };
-  auto run = [](Algorithm& a, PolicyId p, const std::vector<float>& extra) {
-    auto actor = a.make_actor(p);
-    std::mt19937_64 r(0);
-    Vec out;
-    for (int t = 0; t < 4; ++t) {  // recurrent: a few steps of one episode
-      Vec o{0.3f * t - 0.4f, 0.2f - 0.1f * t};
-      o.insert(o.end(), extra.begin(), extra.end());
-      for (float x : actor->act(o, true, r)) out.push_back(x);
-    }
-    return out;
-  };
-  const Vec want = run(*src, PolicyId::Main, {});
+  const Vec want = deterministic_actions(*src, PolicyId::Main);
   auto b = wide(algo_yaml("name: tgrl, init_policy: '" + path + "', init_policy_new_inputs: 3"));
   for (const std::vector<float>& extra : {std::vector<float>{0, 0, 0}, {1.5f, -2.f, 0.7f}}) {
-    const Vec got = run(*b, PolicyId::Main, extra), got_aux = run(*b, PolicyId::Aux, extra);
+    const Vec got = deterministic_actions(*b, PolicyId::Main, extra);
+    const Vec got_aux = deterministic_actions(*b, PolicyId::Aux, extra);
     ASSERT_EQ(got.size(), want.size());
     for (size_t i = 0; i < want.size(); ++i) {
       EXPECT_NEAR(got[i], want[i], 1e-5) << i;
@@ -487,7 +490,8 @@ TEST(ContinuousSac, InitPolicyWithNewInputsActsAsTheSavedActor) {
     wbuf.add(ep);
   }
   for (int u = 0; u < 5; ++u) b->update(wbuf.sample(4, 0.9, rng));
-  EXPECT_NE(run(*b, PolicyId::Main, {0, 0, 0}), run(*b, PolicyId::Main, {1.5f, -2.f, 0.7f}));
+  EXPECT_NE(deterministic_actions(*b, PolicyId::Main, {0, 0, 0}),
+            deterministic_actions(*b, PolicyId::Main, {1.5f, -2.f, 0.7f}));
 
   auto msg = [&](const std::string& y) -> std::string {
     try {
@@ -513,25 +517,17 @@ TEST(ContinuousSac, InitPolicyStartsTheActorsAndTheWarmupHoldsThem) {
   ReplayBuffer buf = toy_buffer(rng);
   for (int u = 0; u < 10; ++u) src->update(buf.sample(4, 0.9, rng));
   src->save_policy(path);
-  auto det = [](Algorithm& a, PolicyId p) {
-    auto actor = a.make_actor(p);
-    std::mt19937_64 r(0);
-    Vec out;
-    for (int t = 0; t < 4; ++t)  // recurrent: compare a few steps of one episode
-      for (float x : actor->act({0.3f * t - 0.4f, 0.2f - 0.1f * t}, true, r)) out.push_back(x);
-    return out;
-  };
-  const Vec want = det(*src, PolicyId::Main);
+  const Vec want = deterministic_actions(*src, PolicyId::Main);
   auto b = make(algo_yaml("name: tgrl, init_policy: '" + path + "', actor_warmup_updates: 3"), 7);
-  EXPECT_EQ(det(*b, PolicyId::Main), want);
-  EXPECT_EQ(det(*b, PolicyId::Aux), want);  // pi_R starts from the same weights
+  EXPECT_EQ(deterministic_actions(*b, PolicyId::Main), want);
+  EXPECT_EQ(deterministic_actions(*b, PolicyId::Aux), want);  // pi_R starts from the same weights
   for (int u = 0; u < 3; ++u) b->update(buf.sample(4, 0.9, rng));
-  EXPECT_EQ(det(*b, PolicyId::Main), want) << "the actors moved during the critic warm-up";
+  EXPECT_EQ(deterministic_actions(*b, PolicyId::Main), want) << "the actors moved during the critic warm-up";
   b->update(buf.sample(4, 0.9, rng));
-  EXPECT_NE(det(*b, PolicyId::Main), want) << "the actors did not move after the warm-up";
-  EXPECT_NE(det(*b, PolicyId::Aux), want);
+  EXPECT_NE(deterministic_actions(*b, PolicyId::Main), want) << "the actors did not move after the warm-up";
+  EXPECT_NE(deterministic_actions(*b, PolicyId::Aux), want);
   // without init_policy the same seed starts elsewhere
-  EXPECT_NE(det(*make(algo_yaml("name: tgrl"), 7), PolicyId::Main), want);
+  EXPECT_NE(deterministic_actions(*make(algo_yaml("name: tgrl"), 7), PolicyId::Main), want);
 
   auto msg = [](const std::string& y) -> std::string {
     try {
