@@ -24,7 +24,7 @@ algo:
 train:
   env_steps: 50000
   episodes_per_iter: 10
-  updates_per_iter: 50   # paper: 1000 per 120 episodes
+  updates_per_iter: 50   # paper: 1000 per 120 episodes; 150 lifts TGRL and fixed c = 3 at 100k (README, "Three times the updates"), not yet shipped: TSL and RL unmeasured there
   window: 30
   batch: 32
   start_episodes: 20
