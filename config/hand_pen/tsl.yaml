@@ -24,7 +24,7 @@ algo:
 train:
   env_steps: 50000
   episodes_per_iter: 10
-  updates_per_iter: 50   # paper: 1000 per 120 episodes; 150 lifts TGRL and fixed c = 3 at 100k (README, "Three times the updates"), not yet shipped: TSL and RL unmeasured there
+  updates_per_iter: 150  # paper: 1000 per 120 episodes; 50 until session 38 (every hand student run before session 37 used 50: add train.updates_per_iter=50 to reproduce those); README, "Three times the updates"
   window: 30
   batch: 32
   start_episodes: 20
