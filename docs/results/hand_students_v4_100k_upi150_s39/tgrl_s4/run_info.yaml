@@ -1,0 +1,46 @@
+starts:
+  - time: 2026-12-23T15:15:35Z
+    host: vm
+    cpu: AMD EPYC
+    command: /tmp/fcf_b/.ws/devel/lib/tgrl/tgrl_train --config config/hand_pen/tgrl.yaml --seed 4 --out results/s39/hand_upi150/tgrl_s4 --resume train.env_steps=100000
+    from_env_step: 0
+    environment:
+      OPENBLAS_CORETYPE: Haswell
+    config:
+      seed: 4
+      threads: 1
+      env:
+        name: hand_pen
+        goal_max_angle: 1.0
+      teacher:
+        name: policy
+        path: config/hand_pen/teacher_policy_v4.pt
+      algo:
+        name: tgrl
+        alpha: 3.0
+        lambda_init: 9.0
+        mu: 3.0e-3
+        estimator: monte_carlo
+        lambda_step: update
+        gamma: 0.9
+        tau: 0.005
+        lr: 3.0e-4
+        entropy: 0.01
+        net:
+          recurrent: true
+          lstm: 128
+          obs_embed: 64
+          action_embed: 16
+          mlp: [256, 256]
+      train:
+        env_steps: 100000
+        episodes_per_iter: 10
+        updates_per_iter: 150
+        window: 30
+        batch: 32
+        start_episodes: 20
+        eval_every: 5
+        eval_episodes: 20
+        final_eval_episodes: 100
+        checkpoint_every: 10
+        checkpoint_buffer: false
