@@ -15,6 +15,7 @@
   <arg name="start_sims" default="true" doc="false: do not start sims here; they run elsewhere (launch/sim.launch)"/>
   <arg name="namespaces" default="" doc="sim namespaces to train from, e.g. 'sim0 sim1' (default: sim0 .. sim{num_sims-1})"/>
   <arg name="record" default="false" doc="rosbag record of the step stream (and for hand_pen joint_states, tactile, pen/goal poses, tf) into OUT/steps.bag"/>
+  <arg name="wait_for_stats_subscribers" default="$(eval 1 if arg('record') else 0)" doc="the learner trains only once training_stats has this many subscribers (up to its ~connect_timeout), so they see every message (default: 1 with record:=true, so the bag has them all; else 0)"/>
   <arg name="step_timeout" default="5.0" doc="seconds the learner waits for a step result or a teacher label"/>
   <arg name="poll_wait" default="auto" doc="s the learner polls for each awaited step before blocking (cuts the VM's wake-up latency; costs a core while waiting); auto: 0.002 for one lockstep sim started here, else 0 (with two sims on 2 cores it slows collection); 0: block at once"/>
   <arg name="sim_poll_wait" default="0" doc="s each sim polls for its next command before blocking (default 0: measured slower on 2 cores, where the teacher needs the time)"/>
@@ -39,6 +40,7 @@
     <param name="num_sims" value="$(arg num_sims)"/>
     <param name="namespaces" value="$(arg namespaces)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="wait_for_stats_subscribers" type="int" value="$(arg wait_for_stats_subscribers)"/>
     <param name="defer_labels" value="$(arg defer_labels)"/>
     <param name="poll_wait" type="double" value="$(arg poll_s)"/>
   </node>

@@ -27,13 +27,19 @@ class Training(unittest.TestCase):
                     lst.append(m)
             return cb
 
-        rospy.Subscriber("/training_stats", TrainingStats, keep(stats))
         rospy.Subscriber("/policy_snapshot", PolicySnapshot, keep(snaps))
         rospy.Subscriber("/deploy/command", Command, keep(cmds))
         rospy.Subscriber("/deploy/step_result", EnvStepResult, keep(results))
-        rospy.Subscriber("/sim1/step_result", EnvStepResult, keep(sim1))
+        sim1_sub = rospy.Subscriber("/sim1/step_result", EnvStepResult, keep(sim1))
+        # The learner waits for a training_stats subscriber (~wait_for_stats_subscribers) before it
+        # trains, and training_stats is the last topic subscribed, once sim1's step_result is
+        # connected: so no message of either is published before this node listens.
         final = os.path.join(out, "final_eval.json")
         deadline = time.time() + 100
+        while sim1_sub.get_num_connections() == 0 and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.05)
+        self.assertGreater(sim1_sub.get_num_connections(), 0, "/sim1/step_result has no publisher")
+        rospy.Subscriber("/training_stats", TrainingStats, keep(stats))
         while time.time() < deadline and not rospy.is_shutdown():
             with lock:
                 finished = os.path.exists(final) and snaps and snaps[-1].env_steps >= 300

@@ -1,6 +1,7 @@
 #include "tgrl_ros/learner_node.hpp"
 
 #include <filesystem>
+#include <sstream>
 
 #include "run_setup.hpp"
 #include "tgrl/PolicySnapshot.h"
@@ -21,6 +22,11 @@ double get_positive(const ros::NodeHandle& pnh, const std::string& name, double 
   if (!(v > 0.0)) throw tgrl::ConfigError("rosparam " + pnh.resolveName(name) + ": must be > 0");
   return v;
 }
+std::string format_seconds(double s) {
+  std::ostringstream o;
+  o << s;
+  return o.str();
+}
 }  // namespace
 
 LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
@@ -34,6 +40,10 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   lo.step_timeout = get_positive(pnh_, "step_timeout", 5.0);
   lo.reset_timeout = get_positive(pnh_, "reset_timeout", 10.0);
   lo.connect_timeout = get_positive(pnh_, "connect_timeout", 60.0);
+  connect_timeout_ = lo.connect_timeout;
+  pnh_.param("wait_for_stats_subscribers", wait_for_stats_subscribers_, 0);
+  if (wait_for_stats_subscribers_ < 0 || wait_for_stats_subscribers_ > 1000)
+    throw tgrl::ConfigError("rosparam " + pnh_.resolveName("wait_for_stats_subscribers") + ": outside [0, 1000]");
   pnh_.param("defer_labels", lo.defer_labels, true);  // false: wait for each step's label before stepping
   lo.poll_wait = get_poll_wait(pnh_, lo.poll_wait);
   std::vector<std::string> namespaces = get_string_list(pnh_, "namespaces");
@@ -160,9 +170,27 @@ void LearnerNode::publish_snapshot() {
                  path.c_str());
 }
 
+void LearnerNode::wait_for_stats_subscribers() const {
+  if (wait_for_stats_subscribers_ == 0) return;
+  // training_stats is not latched (every message matters, not only the last), so a listener that
+  // must see them all (a rostest, rosbag record) asks the learner to wait for it. roscpp counts a
+  // subscriber once its connection is up, so nothing published after this is lost to it.
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(connect_timeout_);
+  const auto have = [this] { return static_cast<int>(stats_pub_.getNumSubscribers()); };
+  while (ros::ok() && have() < wait_for_stats_subscribers_) {
+    if (ros::WallTime::now() > end)
+      throw std::runtime_error(stats_pub_.getTopic() + ": " + std::to_string(have()) + " of " +
+                               std::to_string(wait_for_stats_subscribers_) + " subscribers (~wait_for_stats_subscribers) after " +
+                               format_seconds(connect_timeout_) + " s (~connect_timeout); nothing was trained");
+    ros::WallDuration(0.01).sleep();
+  }
+  ROS_INFO_NAMED(kLog, "%s: %d subscriber(s) connected", stats_pub_.getTopic().c_str(), have());
+}
+
 int LearnerNode::run() {
   try {
     for (auto& l : links_) l->wait_connected();
+    wait_for_stats_subscribers();
     const ros::WallTime t0 = ros::WallTime::now();
     const int64_t s0 = trainer_->env_steps();
     bool more = true;

@@ -17,6 +17,9 @@
 //                                first). One namespace reproduces in-process training exactly;
 //                                N namespaces reproduce in-process train.collectors=N.
 //   ~step_timeout, ~reset_timeout, ~connect_timeout   seconds (5, 10, 60)
+//   ~wait_for_stats_subscribers  before training, wait (up to ~connect_timeout) until training_stats
+//                                has this many subscribers, so that they see every message
+//                                (default 0: do not wait; the train_smoke rostest sets 1)
 //   ~poll_wait                   s to poll for an awaited step before blocking (default 0; spin.hpp)
 #pragma once
 #include <memory>
@@ -40,10 +43,13 @@ class LearnerNode {
  private:
   void publish_stats();
   void publish_snapshot();
+  void wait_for_stats_subscribers() const;
 
   ros::NodeHandle nh_, pnh_;
   std::string out_, env_name_;
   bool in_process_ = false;
+  int wait_for_stats_subscribers_ = 0;
+  double connect_timeout_ = 60.0;
   std::vector<std::shared_ptr<SimLink>> links_;
   std::unique_ptr<tgrl::Trainer> trainer_;
   ros::Publisher stats_pub_, snapshot_pub_;
