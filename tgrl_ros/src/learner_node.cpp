@@ -56,6 +56,14 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
     for (int i = 0; i < n; ++i) namespaces.push_back(prefix + std::to_string(i));
   }
 
+  // The learner's own topics are advertised once the sim links (and their command topics) are up,
+  // so a `rosbag record -e` that finds training_stats also finds the step stream; then
+  // ~wait_for_stats_subscribers waits, still before the Trainer (and its wall clock) exists.
+  auto advertise = [&] {
+    stats_pub_ = nh_.advertise<tgrl::TrainingStats>("training_stats", 100);
+    snapshot_pub_ = nh_.advertise<tgrl::PolicySnapshot>("policy_snapshot", 10, true);
+    wait_for_stats_subscribers();
+  };
   // The hooks run inside build_run below (the teacher hook first, and only if the config has a
   // teacher); everything they capture lives until then.
   auto make_links = [&](const tgrl::Env& local, bool need_teacher) {
@@ -64,6 +72,7 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
     o.need_teacher = need_teacher;
     for (const auto& ns : namespaces) links_.push_back(std::make_shared<SimLink>(ns, local, o));
     for (auto& l : links_) l->wait_connected();  // before the Trainer (and its wall clock) exists
+    advertise();
   };
   tgrl::RunHooks hooks;
   if (!in_process_) {
@@ -94,6 +103,7 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
       return std::make_unique<RosEnv>(links_.front(), local);
     };
   }
+  if (in_process_) advertise();  // no links: before build_run constructs the Trainer
   tgrl::RunSetup run = tgrl::build_run(cfg.root, cfg.source, out_, hooks);
   env_name_ = cfg.root["env"]["name"].as<std::string>();  // validated by build_run
   run.trainer->log = [](const std::string& s) { ROS_INFO_NAMED(kLog, "%s", s.c_str()); };
@@ -107,8 +117,6 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   trainer_ = std::move(run.trainer);
   last_steps_ = trainer_->env_steps();
   last_wall_ = trainer_->wall_seconds();
-  stats_pub_ = nh_.advertise<tgrl::TrainingStats>("training_stats", 100);
-  snapshot_pub_ = nh_.advertise<tgrl::PolicySnapshot>("policy_snapshot", 10, true);
   std::string ns_list;
   for (auto& l : links_) ns_list += " " + l->ns();
   ROS_INFO_NAMED(kLog, "%s, out %s%s%s", in_process_ ? "in-process" : "through ROS", out_.c_str(),
@@ -181,7 +189,7 @@ void LearnerNode::wait_for_stats_subscribers() const {
     if (ros::WallTime::now() > end)
       throw std::runtime_error(stats_pub_.getTopic() + ": " + std::to_string(have()) + " of " +
                                std::to_string(wait_for_stats_subscribers_) + " subscribers (~wait_for_stats_subscribers) after " +
-                               format_seconds(connect_timeout_) + " s (~connect_timeout); nothing was trained");
+                               format_seconds(connect_timeout_) + " s (~connect_timeout); nothing was started");
     ros::WallDuration(0.01).sleep();
   }
   ROS_INFO_NAMED(kLog, "%s: %d subscriber(s) connected", stats_pub_.getTopic().c_str(), have());
@@ -190,7 +198,6 @@ void LearnerNode::wait_for_stats_subscribers() const {
 int LearnerNode::run() {
   try {
     for (auto& l : links_) l->wait_connected();
-    wait_for_stats_subscribers();
     const ros::WallTime t0 = ros::WallTime::now();
     const int64_t s0 = trainer_->env_steps();
     bool more = true;
