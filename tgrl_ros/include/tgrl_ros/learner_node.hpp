@@ -17,8 +17,9 @@
 //                                first). One namespace reproduces in-process training exactly;
 //                                N namespaces reproduce in-process train.collectors=N.
 //   ~step_timeout, ~reset_timeout, ~connect_timeout   seconds (5, 10, 60)
-//   ~wait_for_stats_subscribers  before building the run (so outside its wall clock), wait up to
-//                                ~connect_timeout until training_stats has this many subscribers,
+//   ~wait_for_stats_subscribers  once the sim links are up and before the Trainer exists (so
+//                                outside the run's wall clock), wait up to ~connect_timeout
+//                                until training_stats has this many subscribers,
 //                                so that they see every message (default 0: do not wait; the
 //                                train_smoke rostest and train.launch record:=true set 1)
 //   ~poll_wait                   s to poll for an awaited step before blocking (default 0; spin.hpp)
