@@ -1,7 +1,6 @@
 #include "tgrl_ros/learner_node.hpp"
 
 #include <filesystem>
-#include <sstream>
 
 #include "run_setup.hpp"
 #include "tgrl/PolicySnapshot.h"
@@ -9,6 +8,7 @@
 #include "tgrl_core/checkpoint.hpp"
 #include "tgrl_ros/convert.hpp"
 #include "tgrl_ros/node_config.hpp"
+#include "tgrl_ros/spin.hpp"
 
 namespace tgrl_ros {
 
@@ -21,11 +21,6 @@ double get_positive(const ros::NodeHandle& pnh, const std::string& name, double 
   pnh.param(name, v, def);
   if (!(v > 0.0)) throw tgrl::ConfigError("rosparam " + pnh.resolveName(name) + ": must be > 0");
   return v;
-}
-std::string format_seconds(double s) {
-  std::ostringstream o;
-  o << s;
-  return o.str();
 }
 }  // namespace
 
@@ -183,16 +178,13 @@ void LearnerNode::wait_for_stats_subscribers() const {
   // training_stats is not latched (every message matters, not only the last), so a listener that
   // must see them all (a rostest, rosbag record) asks the learner to wait for it. roscpp counts a
   // subscriber once its connection is up, so nothing published after this is lost to it.
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(connect_timeout_);
-  const auto have = [this] { return static_cast<int>(stats_pub_.getNumSubscribers()); };
-  while (ros::ok() && have() < wait_for_stats_subscribers_) {
-    if (ros::WallTime::now() > end)
-      throw std::runtime_error(stats_pub_.getTopic() + ": " + std::to_string(have()) + " of " +
-                               std::to_string(wait_for_stats_subscribers_) + " subscribers (~wait_for_stats_subscribers) after " +
-                               format_seconds(connect_timeout_) + " s (~connect_timeout); nothing was started");
-    ros::WallDuration(0.01).sleep();
+  if (!wait_for_subscribers(stats_pub_, static_cast<uint32_t>(wait_for_stats_subscribers_), connect_timeout_)) {
+    if (!ros::ok()) return;  // shutting down: the hooks' links and run() stop on their own
+    throw std::runtime_error(stats_pub_.getTopic() + ": " + std::to_string(stats_pub_.getNumSubscribers()) + " of " +
+                             std::to_string(wait_for_stats_subscribers_) + " subscribers (~wait_for_stats_subscribers) after " +
+                             std::to_string(connect_timeout_) + " s (~connect_timeout); nothing was started");
   }
-  ROS_INFO_NAMED(kLog, "%s: %d subscriber(s) connected", stats_pub_.getTopic().c_str(), have());
+  ROS_INFO_NAMED(kLog, "%s: %u subscriber(s) connected", stats_pub_.getTopic().c_str(), stats_pub_.getNumSubscribers());
 }
 
 int LearnerNode::run() {

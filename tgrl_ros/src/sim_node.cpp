@@ -2,6 +2,7 @@
 
 #include "tgrl_envs/registry.hpp"
 #include "tgrl_ros/node_config.hpp"
+#include "tgrl_ros/spin.hpp"
 
 namespace tgrl_ros {
 
@@ -95,10 +96,7 @@ tgrl::EnvObservation SimNode::start_episode(uint64_t seed) {
 
 bool SimNode::on_reset(tgrl::Reset::Request& req, tgrl::Reset::Response& res) {
   if (wait_teacher_s_ > 0) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wait_teacher_s_);
-    while (priv_pub_.getNumSubscribers() == 0 && ros::ok() && ros::WallTime::now() < end)
-      ros::WallDuration(0.01).sleep();
-    if (priv_pub_.getNumSubscribers() == 0)
+    if (!wait_for_subscribers(priv_pub_, 1, wait_teacher_s_))
       ROS_WARN_NAMED(kLog, "no teacher subscribed to %s after %.1f s; starting anyway",
                      priv_pub_.getTopic().c_str(), wait_teacher_s_);
     wait_teacher_s_ = 0;  // once

@@ -13,6 +13,7 @@
 // on (2 ms) for the learner of one lockstep sim only.
 #pragma once
 #include <ros/callback_queue.h>
+#include <ros/publisher.h>
 
 namespace tgrl_ros {
 
@@ -22,5 +23,10 @@ void spin_polling(ros::CallbackQueue& q, double poll_s);
 /// One wait: true once a callback of `q` was called, polling for up to `poll_s` and then blocking
 /// for up to `block_s`; false if nothing came.
 bool call_one_polling(ros::CallbackQueue& q, double poll_s, double block_s);
+
+/// Waits (10 ms sleeps) until `pub` has at least `n` connected subscribers; false if `timeout_s`
+/// passed or ROS shut down first. (sim_node's ~wait_for_teacher, learner_node's
+/// ~wait_for_stats_subscribers.)
+bool wait_for_subscribers(const ros::Publisher& pub, uint32_t n, double timeout_s);
 
 }  // namespace tgrl_ros
