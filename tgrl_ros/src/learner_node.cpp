@@ -22,6 +22,14 @@ double get_positive(const ros::NodeHandle& pnh, const std::string& name, double 
   if (!(v > 0.0)) throw tgrl::ConfigError("rosparam " + pnh.resolveName(name) + ": must be > 0");
   return v;
 }
+int get_int_in(const ros::NodeHandle& pnh, const std::string& name, int def, int lo, int hi) {
+  int v = def;
+  pnh.param(name, v, def);
+  if (v < lo || v > hi)
+    throw tgrl::ConfigError("rosparam " + pnh.resolveName(name) + ": outside [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "]");
+  return v;
+}
 }  // namespace
 
 LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
@@ -36,18 +44,14 @@ LearnerNode::LearnerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   lo.reset_timeout = get_positive(pnh_, "reset_timeout", 10.0);
   lo.connect_timeout = get_positive(pnh_, "connect_timeout", 60.0);
   connect_timeout_ = lo.connect_timeout;
-  pnh_.param("wait_for_stats_subscribers", wait_for_stats_subscribers_, 0);
-  if (wait_for_stats_subscribers_ < 0 || wait_for_stats_subscribers_ > 1000)
-    throw tgrl::ConfigError("rosparam " + pnh_.resolveName("wait_for_stats_subscribers") + ": outside [0, 1000]");
+  wait_for_stats_subscribers_ = get_int_in(pnh_, "wait_for_stats_subscribers", 0, 0, 1000);
   pnh_.param("defer_labels", lo.defer_labels, true);  // false: wait for each step's label before stepping
   lo.poll_wait = get_poll_wait(pnh_, lo.poll_wait);
   std::vector<std::string> namespaces = get_string_list(pnh_, "namespaces");
   if (namespaces.empty()) {
-    int n = 1;
+    const int n = get_int_in(pnh_, "num_sims", 1, 1, 256);
     std::string prefix;
-    pnh_.param("num_sims", n, 1);
     pnh_.param<std::string>("ns_prefix", prefix, "sim");
-    if (n < 1 || n > 256) throw tgrl::ConfigError("rosparam " + pnh_.resolveName("num_sims") + ": outside [1, 256]");
     for (int i = 0; i < n; ++i) namespaces.push_back(prefix + std::to_string(i));
   }
 
