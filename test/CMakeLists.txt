@@ -43,9 +43,17 @@ add_test(NAME test_continuous COMMAND test_continuous)
 add_test(NAME no_ros_in_core COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_ros_includes.sh ${PROJECT_SOURCE_DIR})
 
 # scripts/reproduce end to end: the `ci` suite (every method x every gridworld, tiny budgets),
-# its tables and plots; fails unless every run finished.
-add_test(NAME reproduce_ci COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reproduce ci
-  --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_ci --clean --jobs 2 --bin $<TARGET_FILE:tgrl_train> --require-all)
+# its tables and plots; fails unless every run finished. Then --verify: every run's recorded
+# config equals its config file + overrides + seed, and a tampered run_info.yaml is caught.
+add_test(NAME reproduce_ci COMMAND bash -c
+  "set -e; r=${PROJECT_SOURCE_DIR}/scripts/reproduce; o=${CMAKE_CURRENT_BINARY_DIR}/reproduce_ci; \
+   /usr/bin/python3 $r ci --out $o --clean --jobs 2 --bin $<TARGET_FILE:tgrl_train> --require-all; \
+   n=$(/usr/bin/python3 $r ci --out $o --dry-run | tail -n 1 | cut -d' ' -f1); \
+   /usr/bin/python3 $r ci --out $o --verify > verify.txt; \
+   tail -n 1 verify.txt | grep -q \" $n run(s) checked, 0 with differences$\"; \
+   f=$o/runs/lava_crossing/tgrl_li99/s0/run_info.yaml; sed -i 's/lambda_init: 99$/lambda_init: 98/' $f; \
+   rc=0; /usr/bin/python3 $r ci --out $o --verify --filter tgrl_li99 > verify2.txt || rc=$?; test $rc -eq 1; \
+   grep -q 'algo.lambda_init: expected 99, recorded 98' verify2.txt")
 
 # --dry-run lists only what --filter selects, and a bad regex is refused.
 add_test(NAME reproduce_dry_run_filter COMMAND bash -c
