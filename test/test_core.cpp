@@ -475,6 +475,92 @@ TEST(Config, RefusesUnknownNestedKeyWrongTypeAndRange) {
   EXPECT_NE(error_of(kTinyRun, {"train.her_ratio=1.5"}).find("out of range"), std::string::npos);
 }
 
+TEST(Config, EstimateEpisodesOnlyWithTheGreedyEstimator) {
+  const std::string e = error_of(kTinyRun, {"algo.estimate_episodes=4"});
+  EXPECT_NE(e.find("estimate_episodes"), std::string::npos) << e;
+  EXPECT_NE(e.find("greedy"), std::string::npos) << e;
+  EXPECT_EQ(error_of(kTinyRun, {"algo.estimator=greedy", "algo.estimate_episodes=4"}), "");
+  EXPECT_NE(error_of(kTinyRun, {"algo.estimator=greedy", "algo.estimate_episodes=0"}), "");
+}
+
+// The greedy estimator (estimator: greedy): D from deterministic rollouts of pi and pi_R on shared
+// seeds, made by the trainer after the updates; the dual step's direction is the paper's, and a
+// resumed run draws the same rollouts.
+TEST(GreedyEstimator, DirectionAndNoStepWithoutReturns) {
+  ObsSpec os{{4}};
+  ActionSpec as;
+  as.n = 4;
+  auto make = [&] {
+    YAML::Node cfg = YAML::Load("{name: tgrl, estimator: greedy, estimate_episodes: 2, mu: 0.1, "
+                                "lambda_step: iteration, net: {lstm: 8, mlp: [8]}}");
+    return make_algorithm({os, as, 0}, ConfigReader(cfg, "greedy"));
+  };
+  auto up = make(), down = make(), idle = make();
+  EXPECT_EQ(up->estimate_episodes(), 2);
+  up->set_estimate_returns({1.0, 0.0}, {-4.0, -3.0});  // pi better: lambda down, c up
+  up->end_iteration({});
+  EXPECT_LT(up->lambda(), 9.0);
+  EXPECT_GT(up->coef(), 0.3);
+  down->set_estimate_returns({-4.0, -3.0}, {1.0, 0.0});
+  down->end_iteration({});
+  EXPECT_GT(down->lambda(), 9.0);
+  idle->end_iteration({});  // no rollouts handed over: no step
+  EXPECT_EQ(idle->lambda(), 9.0);
+  // the returns are used once
+  const double l = up->lambda();
+  up->end_iteration({});
+  EXPECT_EQ(up->lambda(), l);
+  // other learners and estimators ask for no rollouts
+  YAML::Node buf = YAML::Load("{name: tgrl, net: {lstm: 8, mlp: [8]}}"), fx = YAML::Load("{name: fixed, net: {lstm: 8}}");
+  EXPECT_EQ(make_algorithm({os, as, 0}, ConfigReader(buf, "b"))->estimate_episodes(), 0);
+  EXPECT_EQ(make_algorithm({os, as, 0}, ConfigReader(fx, "f"))->estimate_episodes(), 0);
+}
+
+TEST(GreedyEstimator, TrainerRollsOutBothPoliciesAndResumesExactly) {
+  const auto path = write_tmp("tgrl_greedy.yaml", kTinyRun);
+  const auto dir_a = (fs::temp_directory_path() / "tgrl_greedy_a").string();
+  const auto dir_b = (fs::temp_directory_path() / "tgrl_greedy_b").string();
+  fs::remove_all(dir_a);
+  fs::remove_all(dir_b);
+  // Lava Crossing: untrained greedy policies already differ there (lava or the time limit).
+  const std::vector<std::string> ov{"env.name=lava_crossing", "train.env_steps=100000", "algo.estimator=greedy",
+                                    "algo.estimate_episodes=3", "algo.mu=0.05"};
+  auto a = build_run_from_file(path, ov, dir_a, nullptr);
+  a.trainer->log = nullptr;
+  for (int i = 0; i < 2; ++i) a.trainer->iterate();
+  const int64_t steps_at_2 = a.trainer->env_steps();
+  fs::create_directories(dir_b);
+  fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");
+  auto stat = [&](const std::string& key) {
+    for (auto& kv : a.trainer->iteration_stats())
+      if (kv.first == key) return kv.second;
+    return std::nan("");
+  };
+  // 3 seeds x 2 policies, each at least one step; not counted in the training env steps
+  EXPECT_GE(stat("estimate_env_steps"), 6.0);
+  bool differed = false;
+  for (int i = 0; i < 4; ++i) {
+    const double before = a.trainer->algorithm().lambda();
+    a.trainer->iterate();
+    const double dm = stat("estimate_return_main") - stat("estimate_return_aux");
+    ASSERT_TRUE(std::isfinite(dm));
+    // lambda moves exactly when the rollouts' returns differ, against the winner
+    if (dm > 0) EXPECT_LT(a.trainer->algorithm().lambda(), before);
+    if (dm < 0) EXPECT_GT(a.trainer->algorithm().lambda(), before);
+    if (dm == 0) EXPECT_EQ(a.trainer->algorithm().lambda(), before);
+    differed = differed || dm != 0;
+  }
+  EXPECT_TRUE(differed) << "the test's seed gives tied rollouts; pick one where they differ";
+  auto b = build_run_from_file(path, ov, dir_b, nullptr);
+  b.trainer->log = nullptr;
+  b.trainer->load_checkpoint(b.trainer->checkpoint_path());
+  EXPECT_EQ(b.trainer->env_steps(), steps_at_2);
+  for (int i = 0; i < 4; ++i) b.trainer->iterate();
+  EXPECT_EQ(a.trainer->env_steps(), b.trainer->env_steps());
+  EXPECT_EQ(a.trainer->algorithm().lambda(), b.trainer->algorithm().lambda());
+  EXPECT_EQ(probe(*a.trainer, 100), probe(*b.trainer, 100));
+}
+
 TEST(Config, HindsightNeedsAGoalSpace) {
   const auto path = write_tmp("tgrl_her.yaml", kTinyRun);
   try {

@@ -30,9 +30,13 @@ std::unique_ptr<Algorithm> make_tgrl(const AlgorithmContext& ctx, ConfigReader& 
   g.lagrange.lambda_init = r.get_double("lambda_init", 9.0, 0.0, 1e9);
   g.lagrange.mu = r.get_double("mu", 3e-3, 0.0, 1e6);
   g.lagrange.scale_decay = r.get_double("scale_decay", 0.99, 0.0, 0.999999);
-  g.estimator = r.get_enum("estimator", "buffer", {"buffer", "monte_carlo"}) == "buffer"
-                    ? Guidance::Estimator::Buffer
-                    : Guidance::Estimator::MonteCarlo;
+  const std::string est = r.get_enum("estimator", "buffer", {"buffer", "monte_carlo", "greedy"});
+  g.estimator = est == "buffer"        ? Guidance::Estimator::Buffer
+                : est == "monte_carlo" ? Guidance::Estimator::MonteCarlo
+                                       : Guidance::Estimator::Greedy;
+  if (r.has("estimate_episodes") && est != "greedy")
+    r.fail("estimate_episodes", "is read only with estimator: greedy (here '" + est + "')");
+  g.estimate_episodes = r.get_int("estimate_episodes", g.estimate_episodes, 1, 100000);
   g.lambda_per_update = r.get_enum("lambda_step", "update", {"update", "iteration"}) == "update";
   return make_guided("tgrl", ctx, r, g);
 }

@@ -20,7 +20,10 @@ struct Guidance {
   enum class Kind { RewardOnly, Tgrl, Fixed, TslRl, TslSupervised, Cosil, Advisor, Pbrs } kind = Kind::Tgrl;
   double fixed_coef = 0.0;
   LagrangeConfig lagrange;
-  enum class Estimator { Buffer, MonteCarlo } estimator = Estimator::Buffer;
+  // Greedy: returns of deterministic rollouts of pi and pi_R on the same seeds (the authors'
+  // prototype compares deterministic evaluations), `estimate_episodes` each per iteration.
+  enum class Estimator { Buffer, MonteCarlo, Greedy } estimator = Estimator::Buffer;
+  int64_t estimate_episodes = 5;
   bool lambda_per_update = true;  // false: one dual step per iteration (Algorithm 1 literally)
   bool has_aux() const { return kind == Kind::Tgrl; }
   /// Q_I critic and imitation reward in the actor's objective.
@@ -67,10 +70,17 @@ class GuidanceControl {
   /// the iteration's dual step is then taken once per update of the iteration (as the buffer
   /// estimator steps), with that iteration's one Monte-Carlo D.
   void on_update() {
-    if (g_.has_aux() && g_.estimator == Guidance::Estimator::MonteCarlo) ++iter_count;
+    if (g_.has_aux() && g_.estimator != Guidance::Estimator::Buffer) ++iter_count;
   }
-  /// Per-iteration dual step: Monte-Carlo (the episodes just collected, half pi, half pi_R), or
-  /// the accumulated buffer estimates when stepping once per iteration.
+  /// Greedy estimator: the rollouts per iteration the trainer is to make with each policy (0 otherwise).
+  int64_t estimate_episodes() const {
+    return g_.has_aux() && g_.estimator == Guidance::Estimator::Greedy ? g_.estimate_episodes : 0;
+  }
+  /// Greedy estimator: this iteration's returns of pi and pi_R (paired by seed), used by end_iteration.
+  void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux);
+  /// Per-iteration dual step: Monte-Carlo (the episodes just collected, half pi, half pi_R),
+  /// Greedy (the returns set above), or the accumulated buffer estimates when stepping once per
+  /// iteration.
   void end_iteration(const std::vector<const Episode*>& collected);
   /// Checkpoint strings ("lagrange" and the dual accumulators).
   std::string serialize_lagrange() const { return lagrange_.serialize(); }
@@ -79,6 +89,11 @@ class GuidanceControl {
   int64_t iter_count = 0;
 
  private:
+  /// The Monte-Carlo-style step: D = mean_main - mean_aux, the spread of the `pooled` returns (both
+  /// sets), taken once per update since the last iteration (`lambda_step: update`) or once.
+  void step_on_returns(const std::vector<double>& main, const std::vector<double>& aux,
+                       const std::vector<double>& pooled);
+  std::vector<double> est_main_, est_aux_;
   Guidance g_;
   LagrangeMultiplier lagrange_;
 };

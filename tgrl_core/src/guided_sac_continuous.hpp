@@ -122,6 +122,10 @@ class GuidedSacContinuous : public Algorithm {
   std::unique_ptr<Actor> make_actor(PolicyId which) override;
   Stats update(const SequenceBatch& batch) override;
   void end_iteration(const std::vector<const Episode*>& collected) override { control_.end_iteration(collected); }
+  int64_t estimate_episodes() const override { return control_.estimate_episodes(); }
+  void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) override {
+    control_.set_estimate_returns(main, aux);
+  }
   double coef() const override { return control_.coef(); }
   double lambda() const override { return control_.lambda(); }
   std::string save_state() const override;

@@ -51,6 +51,7 @@ double now_s() {
 int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
 constexpr uint64_t kEvalSeedBase = 1000000007ULL;   // the same evaluation episodes for every run
 constexpr uint64_t kFinalSeedBase = 2000000011ULL;
+constexpr uint64_t kEstimateSeedBase = 3000000019ULL;  // + iteration * 100003 + i: the greedy estimator's episodes
 
 // An episode lost on the way (EpisodeAborted: a remote sim or teacher timed out, a label is
 // missing) is never trained on or scored. `attempt(k)` runs try k (0, 1, ...); each loss is
@@ -315,6 +316,7 @@ bool Trainer::iterate() {
     update_seconds_ += now_s() - t0;
   }
   // 3. Dual step (per-iteration estimators) and bookkeeping.
+  if (const int64_t k = algo_->estimate_episodes(); k > 0) estimate_rollouts(k);
   algo_->end_iteration(ptrs);
   ++iterations_;
   const bool last = env_steps_ >= cfg_.env_steps;
@@ -335,6 +337,38 @@ bool Trainer::iterate() {
     checkpointed_ = true;
   }
   return env_steps_ < cfg_.env_steps;
+}
+
+void Trainer::estimate_rollouts(int64_t k) {
+  // Deterministic rollouts of pi and of pi_R on the same k seeds (paired: the seed's map and
+  // noise are shared), on the evaluation env; not stored, not trained on. Seeds follow from the
+  // iteration count, so a resumed run draws the same ones.
+  auto actors = std::make_pair(algo_->make_actor(PolicyId::Main), algo_->make_actor(PolicyId::Aux));
+  std::vector<double> ret[2];
+  int64_t steps = 0;
+  for (int64_t i = 0; i < k; ++i) {
+    const uint64_t seed = kEstimateSeedBase + static_cast<uint64_t>(iterations_) * 100003ULL + static_cast<uint64_t>(i);
+    for (int w = 0; w < 2; ++w) {
+      Actor& actor = w == 0 ? *actors.first : *actors.second;
+      std::mt19937_64 erng(seed);  // deterministic actions draw nothing; kept for the interface
+      Episode ep = retry_lost(
+          [&](int) { return run_episode(*eval_env_, nullptr, actor, seed, true, erng, w == 0 ? PolicyId::Main : PolicyId::Aux); },
+          [&](const std::string& what) {
+            ++dropped_;
+            if (log) log("dropped an estimator episode (rerunning it): " + what);
+          });
+      ret[w].push_back(ep.total_return());
+      steps += ep.length();
+    }
+  }
+  algo_->set_estimate_returns(ret[0], ret[1]);
+  // stats.csv: what the dual step is about to use, and what the rollouts cost
+  const double kd = static_cast<double>(k);
+  double m = 0, a = 0;
+  for (int64_t i = 0; i < k; ++i) m += ret[0][i] / kd, a += ret[1][i] / kd;
+  iter_stats_.emplace_back("estimate_return_main", m);
+  iter_stats_.emplace_back("estimate_return_aux", a);
+  iter_stats_.emplace_back("estimate_env_steps", static_cast<double>(steps));
 }
 
 EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {

@@ -48,6 +48,14 @@ class Algorithm {
   virtual Stats update(const SequenceBatch& batch) = 0;
   /// Called once per iteration with the episodes just collected.
   virtual void end_iteration(const std::vector<const Episode*>& collected) { (void)collected; }
+  /// Episodes per iteration the trainer is to roll out with each of pi and pi_R, deterministic
+  /// actions, on the same seeds, for the algorithm's estimate of J_R(pi) - J_R(pi_R) (TGRL's
+  /// `estimator: greedy`); 0: none. Not stored, not trained on, not counted in train.env_steps.
+  virtual int64_t estimate_episodes() const { return 0; }
+  /// Their returns (seed i at index i), handed over before end_iteration.
+  virtual void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) {
+    (void)main, (void)aux;
+  }
   /// The balancing coefficient c and the multiplier lambda (0 where not applicable).
   virtual double coef() const { return 0.0; }
   virtual double lambda() const { return 0.0; }

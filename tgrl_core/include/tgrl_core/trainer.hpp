@@ -119,6 +119,9 @@ class Trainer {
   /// policy.pt, and with keep_policies a copy of it under policies/ named by the env step.
   void save_policies() const;
   double wall() const;
+  /// The algorithm's greedy estimator rollouts (k seeds, pi and pi_R each), handed to it; their mean
+  /// returns and env steps go into the iteration's statistics.
+  void estimate_rollouts(int64_t k);
   TrainConfig cfg_;
   std::unique_ptr<Env> env_, eval_env_;
   std::unique_ptr<Teacher> teacher_;
