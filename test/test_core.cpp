@@ -441,6 +441,11 @@ algo: {name: tgrl, net: {lstm: 16, mlp: [16]}}
 train: {env_steps: 400, episodes_per_iter: 4, updates_per_iter: 3, batch: 4, start_episodes: 2,
         eval_every: 2, eval_episodes: 2, final_eval_episodes: 2, checkpoint_every: 2}
 )";
+std::string empty_tmp_dir(const std::string& name) {  // a path under the temp folder, removed if it exists
+  const auto d = (fs::temp_directory_path() / name).string();
+  fs::remove_all(d);
+  return d;
+}
 std::string slurp(const std::string& path) {  // a whole file, byte for byte
   std::ifstream f(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(f), {});
@@ -518,10 +523,8 @@ TEST(GreedyEstimator, DirectionAndNoStepWithoutReturns) {
 
 TEST(GreedyEstimator, TrainerRollsOutBothPoliciesAndResumesExactly) {
   const auto path = write_tmp("tgrl_greedy.yaml", kTinyRun);
-  const auto dir_a = (fs::temp_directory_path() / "tgrl_greedy_a").string();
-  const auto dir_b = (fs::temp_directory_path() / "tgrl_greedy_b").string();
-  fs::remove_all(dir_a);
-  fs::remove_all(dir_b);
+  const auto dir_a = empty_tmp_dir("tgrl_greedy_a");
+  const auto dir_b = empty_tmp_dir("tgrl_greedy_b");
   // Lava Crossing: untrained greedy policies already differ there (lava or the time limit).
   const std::vector<std::string> ov{"env.name=lava_crossing", "train.env_steps=100000", "algo.estimator=greedy",
                                     "algo.estimate_episodes=3", "algo.mu=0.05"};
@@ -649,10 +652,8 @@ TEST(Checkpoint, SectionsAndCounters) {
 
 TEST(Checkpoint, ResumeContinuesExactly) {
   const auto path = write_tmp("tgrl_resume.yaml", kTinyRun);
-  const auto dir_a = (fs::temp_directory_path() / "tgrl_resume_a").string();
-  const auto dir_b = (fs::temp_directory_path() / "tgrl_resume_b").string();
-  fs::remove_all(dir_a);
-  fs::remove_all(dir_b);
+  const auto dir_a = empty_tmp_dir("tgrl_resume_a");
+  const auto dir_b = empty_tmp_dir("tgrl_resume_b");
   // Uninterrupted: 4 iterations (checkpoint written after iteration 2).
   // A budget that the 4 iterations cannot use up (else iterations 3-4 would do nothing and the
   // comparison below would pass trivially).
@@ -701,10 +702,8 @@ TEST(Checkpoint, ResumeContinuesExactly) {
 
 TEST(Checkpoint, KeepPoliciesKeepsEachCheckpointsPolicyByEnvStep) {
   const auto path = write_tmp("tgrl_keep.yaml", kTinyRun);
-  const auto dir = (fs::temp_directory_path() / "tgrl_keep_policies").string();
-  const auto plain = (fs::temp_directory_path() / "tgrl_keep_policies_off").string();
-  fs::remove_all(dir);
-  fs::remove_all(plain);
+  const auto dir = empty_tmp_dir("tgrl_keep_policies");
+  const auto plain = empty_tmp_dir("tgrl_keep_policies_off");
   auto a = build_run_from_file(path, {"train.env_steps=100000", "train.keep_policies=true"}, dir, nullptr);
   a.trainer->log = nullptr;
   std::vector<int64_t> steps;
@@ -735,8 +734,7 @@ TEST(Checkpoint, KeepPoliciesKeepsEachCheckpointsPolicyByEnvStep) {
 
 TEST(RunInfo, EveryStartIsRecordedWithItsConfigAndKernelVariables) {
   const auto path = write_tmp("tgrl_run_info.yaml", kTinyRun);
-  const auto dir = (fs::temp_directory_path() / "tgrl_run_info").string();
-  fs::remove_all(dir);
+  const auto dir = empty_tmp_dir("tgrl_run_info");
   const char* had = std::getenv("OPENBLAS_CORETYPE");  // (read at load time: setting it here changes no kernel)
   const std::string previous = had ? had : "";
   ::setenv("OPENBLAS_CORETYPE", "Haswell", 1);
