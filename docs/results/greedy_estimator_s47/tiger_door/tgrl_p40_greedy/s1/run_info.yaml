@@ -1,0 +1,51 @@
+starts:
+  - time: 2026-12-24T15:52:34Z
+    host: vm
+    cpu: AMD EPYC
+    command: /tmp/s47_bin/tgrl_train_greedy --config /work/main/config/tiger_door/tgrl.yaml --seed 1 --out /work/main/results/s47_greedy/tiger_door/tgrl_p40_greedy/s1 --resume train.env_steps=20000 teacher.success_rate=0.4 algo.estimator=greedy
+    from_env_step: 0
+    environment:
+      OPENBLAS_CORETYPE: Haswell
+    config:
+      seed: 1
+      threads: 1
+      env:
+        name: tiger_door
+        obs: vector
+        noise: 0.05
+        max_steps: 100
+      teacher:
+        name: oracle
+        success_rate: 0.4
+      algo:
+        name: tgrl
+        alpha: 3.0
+        lambda_init: 9.0
+        mu: 3.0e-3
+        estimator: greedy
+        lambda_step: update
+        gamma: 0.9
+        tau: 0.005
+        lr: 3.0e-4
+        entropy: 1.0
+        epsilon: 0.3
+        ce_clip: 18.0
+        net:
+          recurrent: true
+          lstm: 128
+          obs_embed: 16
+          action_embed: 16
+          mlp: [128, 128]
+      train:
+        env_steps: 20000
+        episodes_per_iter: 5
+        updates_per_iter: 200
+        window: 15
+        window_sampling: episodes
+        batch: 32
+        start_episodes: 5
+        eval_every: 2
+        eval_episodes: 20
+        final_eval_episodes: 100
+        checkpoint_every: 10
+        stop_at_target: true
