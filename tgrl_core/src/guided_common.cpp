@@ -40,41 +40,36 @@ double GuidanceControl::on_batch_estimate(double diff, double spread) {
 }
 
 void GuidanceControl::set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) {
-  est_main_ = main;
-  est_aux_ = aux;
+  est_.clear();
+  for (double r : main) est_.emplace_back(PolicyId::Main, r);
+  for (double r : aux) est_.emplace_back(PolicyId::Aux, r);
 }
 
-void GuidanceControl::step_on_returns(const std::vector<double>& main, const std::vector<double>& aux,
-                                      const std::vector<double>& pooled) {
+void GuidanceControl::step_on_returns(const std::vector<std::pair<PolicyId, double>>& returns) {
   const int64_t steps = g_.lambda_per_update ? iter_count : 1;  // updates since the last iteration
   iter_count = 0;
-  if (main.empty() || aux.empty()) return;
-  double sm = 0, sa = 0, s1 = 0, s2 = 0;
-  for (double r : main) sm += r;
-  for (double r : aux) sa += r;
-  for (double r : pooled) s1 += r, s2 += r * r;
-  const double n = static_cast<double>(pooled.size()), mean = s1 / n;
-  const double spread = std::sqrt(std::max(0.0, s2 / n - mean * mean));
-  const double d = sm / static_cast<double>(main.size()) - sa / static_cast<double>(aux.size());
-  for (int64_t k = 0; k < steps; ++k) lagrange_.step(d, spread);
+  double sm = 0, sa = 0, s2 = 0, s1 = 0;
+  int nm = 0, na = 0;
+  for (const auto& [who, r] : returns) {
+    (who == PolicyId::Aux ? (sa += r, ++na) : (sm += r, ++nm));
+    s1 += r;
+    s2 += r * r;
+  }
+  if (nm == 0 || na == 0) return;
+  const double n = nm + na, mean = s1 / n, spread = std::sqrt(std::max(0.0, s2 / n - mean * mean));
+  for (int64_t k = 0; k < steps; ++k) lagrange_.step(sm / nm - sa / na, spread);
 }
 
 void GuidanceControl::end_iteration(const std::vector<const Episode*>& collected) {
   if (g_.kind != Guidance::Kind::Tgrl) return;
   if (g_.estimator == Guidance::Estimator::MonteCarlo) {
     // Fresh rollouts of both policies: the episodes just collected (half pi, half pi_R).
-    std::vector<double> main, aux, pooled;  // pooled in collection order (the spread's summation order)
-    for (const Episode* e : collected) {
-      (e->policy == PolicyId::Aux ? aux : main).push_back(e->total_return());
-      pooled.push_back(e->total_return());
-    }
-    step_on_returns(main, aux, pooled);
+    std::vector<std::pair<PolicyId, double>> returns;
+    for (const Episode* e : collected) returns.emplace_back(e->policy, e->total_return());
+    step_on_returns(returns);
   } else if (g_.estimator == Guidance::Estimator::Greedy) {
-    std::vector<double> pooled = est_main_;
-    pooled.insert(pooled.end(), est_aux_.begin(), est_aux_.end());
-    step_on_returns(est_main_, est_aux_, pooled);  // none set (no rollouts this iteration): no step
-    est_main_.clear();
-    est_aux_.clear();
+    step_on_returns(est_);  // none set (no rollouts this iteration): no step
+    est_.clear();
   } else if (!g_.lambda_per_update && iter_count > 0) {
     lagrange_.step(iter_diff_sum / iter_count, iter_spread_sum / iter_count);
     iter_diff_sum = iter_spread_sum = 0;

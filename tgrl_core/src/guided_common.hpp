@@ -89,11 +89,11 @@ class GuidanceControl {
   int64_t iter_count = 0;
 
  private:
-  /// The Monte-Carlo-style step: D = mean_main - mean_aux, the spread of the `pooled` returns (both
-  /// sets), taken once per update since the last iteration (`lambda_step: update`) or once.
-  void step_on_returns(const std::vector<double>& main, const std::vector<double>& aux,
-                       const std::vector<double>& pooled);
-  std::vector<double> est_main_, est_aux_;
+  /// The Monte-Carlo-style step on (policy, return) pairs: D = mean of pi's minus mean of pi_R's,
+  /// normalized by the spread of all of them, taken once per update since the last iteration
+  /// (`lambda_step: update`) or once; no step unless both policies have returns.
+  void step_on_returns(const std::vector<std::pair<PolicyId, double>>& returns);
+  std::vector<std::pair<PolicyId, double>> est_;  // the greedy estimator's returns for end_iteration
   Guidance g_;
   LagrangeMultiplier lagrange_;
 };

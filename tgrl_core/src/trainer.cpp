@@ -343,31 +343,30 @@ void Trainer::estimate_rollouts(int64_t k) {
   // Deterministic rollouts of pi and of pi_R on the same k seeds (paired: the seed's map and
   // noise are shared), on the evaluation env; not stored, not trained on. Seeds follow from the
   // iteration count, so a resumed run draws the same ones.
-  auto actors = std::make_pair(algo_->make_actor(PolicyId::Main), algo_->make_actor(PolicyId::Aux));
+  const PolicyId who[2] = {PolicyId::Main, PolicyId::Aux};
   std::vector<double> ret[2];
+  double mean[2] = {0, 0};
   int64_t steps = 0;
-  for (int64_t i = 0; i < k; ++i) {
-    const uint64_t seed = kEstimateSeedBase + static_cast<uint64_t>(iterations_) * 100003ULL + static_cast<uint64_t>(i);
-    for (int w = 0; w < 2; ++w) {
-      Actor& actor = w == 0 ? *actors.first : *actors.second;
+  for (int w = 0; w < 2; ++w) {
+    auto actor = algo_->make_actor(who[w]);
+    for (int64_t i = 0; i < k; ++i) {
+      const uint64_t seed = kEstimateSeedBase + static_cast<uint64_t>(iterations_) * 100003ULL + static_cast<uint64_t>(i);
       std::mt19937_64 erng(seed);  // deterministic actions draw nothing; kept for the interface
       Episode ep = retry_lost(
-          [&](int) { return run_episode(*eval_env_, nullptr, actor, seed, true, erng, w == 0 ? PolicyId::Main : PolicyId::Aux); },
+          [&](int) { return run_episode(*eval_env_, nullptr, *actor, seed, true, erng, who[w]); },
           [&](const std::string& what) {
             ++dropped_;
             if (log) log("dropped an estimator episode (rerunning it): " + what);
           });
       ret[w].push_back(ep.total_return());
+      mean[w] += ep.total_return() / static_cast<double>(k);
       steps += ep.length();
     }
   }
   algo_->set_estimate_returns(ret[0], ret[1]);
   // stats.csv: what the dual step is about to use, and what the rollouts cost
-  const double kd = static_cast<double>(k);
-  double m = 0, a = 0;
-  for (int64_t i = 0; i < k; ++i) m += ret[0][i] / kd, a += ret[1][i] / kd;
-  iter_stats_.emplace_back("estimate_return_main", m);
-  iter_stats_.emplace_back("estimate_return_aux", a);
+  iter_stats_.emplace_back("estimate_return_main", mean[0]);
+  iter_stats_.emplace_back("estimate_return_aux", mean[1]);
   iter_stats_.emplace_back("estimate_env_steps", static_cast<double>(steps));
 }
 
