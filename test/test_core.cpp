@@ -947,7 +947,11 @@ TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
   RunHooks hooks;
   hooks.eval_env = [](const Env&) { return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{1, 2, 9}); };
   auto flaky = build_run_from_file(path, {}, "", nullptr, hooks);
-  plain.trainer->log = flaky.trainer->log = nullptr;
+  std::vector<std::string> drops;  // what the trainer logs about the losses
+  plain.trainer->log = nullptr;
+  flaky.trainer->log = [&drops](const std::string& line) {
+    if (line.rfind("dropped", 0) == 0) drops.push_back(line);
+  };
   for (int i = 0; i < 2; ++i) plain.trainer->iterate(), flaky.trainer->iterate();
   ASSERT_NE(plain.trainer->last_eval(), nullptr);
   ASSERT_NE(flaky.trainer->last_eval(), nullptr);
@@ -959,6 +963,7 @@ TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
   EXPECT_EQ(probe(*plain.trainer), probe(*flaky.trainer));
   EXPECT_EQ(plain.trainer->dropped_episodes(), 0);
   EXPECT_EQ(flaky.trainer->dropped_episodes(), 3);
+  EXPECT_EQ(drops, std::vector<std::string>(3, "dropped an evaluation episode (rerunning it): flaky env: lost step"));
   // An evaluation env that never completes a step stops training after 10 tries.
   RunHooks dead;
   dead.eval_env = [](const Env&) { return std::make_unique<FlakyEnv>(tiny_env(), std::set<int>{}, true); };
@@ -983,9 +988,13 @@ TEST(Training, LostTrainingEpisodesAreDroppedAndRetried) {
     hooks.env = flaky;
     if (collectors == "2") hooks.collector_env = [flaky](size_t, const Env& e) { return flaky(e); };
     auto run = build_run_from_file(path, {"train.collectors=" + collectors}, "", nullptr, hooks);
-    run.trainer->log = nullptr;
+    std::vector<std::string> drops;
+    run.trainer->log = [&drops](const std::string& line) {
+      if (line.rfind("dropped", 0) == 0) drops.push_back(line);
+    };
     run.trainer->iterate();
     EXPECT_EQ(run.trainer->dropped_episodes(), 3);
+    EXPECT_EQ(drops, std::vector<std::string>(3, "dropped an episode: flaky env: lost step"));
     EXPECT_EQ(run.trainer->episodes(), 4);  // the iteration's 4 episodes, all complete
     EXPECT_EQ(run.trainer->env_steps(), count->ok);
     EXPECT_EQ(count->calls, count->ok + 3);

@@ -69,6 +69,15 @@ Episode retry_lost(Attempt&& attempt, Dropped&& dropped) {
   }
 }
 
+// The `dropped` argument of retry_lost for the trainer's own thread: counts the loss in `dropped`
+// and logs "dropped <what>: <reason>".
+auto count_dropped(int64_t& dropped, const std::function<void(const std::string&)>& log, const char* what) {
+  return [&dropped, &log, what](const std::string& reason) {
+    ++dropped;
+    if (log) log(std::string("dropped ") + what + ": " + reason);
+  };
+}
+
 // The replay settings with the env's goal space filled in when hindsight relabelling is on.
 ReplayConfig with_goals(ReplayConfig rc, const Env& env) {
   if (rc.her_ratio > 0) {
@@ -280,10 +289,7 @@ bool Trainer::iterate() {
           return run_episode(*env_, teacher_.get(), aux ? *actor_aux_ : *actor_main_, seed, false, rng_,
                              aux ? PolicyId::Aux : PolicyId::Main);
         },
-        [&](const std::string& what) {
-          ++dropped_;
-          if (log) log("dropped an episode: " + what);
-        });
+        count_dropped(dropped_, log, "an episode"));
     env_steps_ += ep.length();
     ++episodes_;
     fresh.push_back(std::move(ep));
@@ -354,10 +360,7 @@ void Trainer::estimate_rollouts(int64_t k) {
       std::mt19937_64 erng(seed);  // deterministic actions draw nothing; kept for the interface
       Episode ep = retry_lost(
           [&](int) { return run_episode(*eval_env_, nullptr, *actor, seed, true, erng, who[w]); },
-          [&](const std::string& what) {
-            ++dropped_;
-            if (log) log("dropped an estimator episode (rerunning it): " + what);
-          });
+          count_dropped(dropped_, log, "an estimator episode (rerunning it)"));
       ret[w].push_back(ep.total_return());
       mean[w] += ep.total_return() / static_cast<double>(k);
       steps += ep.length();
@@ -387,10 +390,7 @@ EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
           return run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true,
                              eval_rng, PolicyId::Main, &agree);
         },
-        [&](const std::string& what) {
-          ++dropped_;
-          if (log) log("dropped an evaluation episode (rerunning it): " + what);
-        });
+        count_dropped(dropped_, log, "an evaluation episode (rerunning it)"));
     r.success_rate += ep.success;
     r.mean_return += ep.total_return();
     r.mean_length += static_cast<double>(ep.length());
