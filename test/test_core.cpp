@@ -974,6 +974,45 @@ TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
   EXPECT_EQ(broken.trainer->dropped_episodes(), 10);
 }
 
+TEST(Training, LostEstimatorEpisodesAreRerunWithTheSameSeed) {
+  // The greedy estimator's rollouts run on the evaluation env before the first evaluation, so the
+  // losses at its step calls 1, 2 and 9 fall in pi's rollouts. On Lava Crossing with run seed 0
+  // those end after a map-dependent number of steps (pi_R's time out), so a rerun on another seed
+  // would change the estimate (checked: rerunning on seed + 7k fails here).
+  const auto path = write_tmp("tgrl_flaky_estimate.yaml", kTinyRun);
+  const std::vector<std::string> ov{"env.name=lava_crossing", "train.env_steps=100000", "algo.estimator=greedy",
+                                    "algo.estimate_episodes=3", "algo.mu=0.05", "seed=0"};
+  auto lava = [] {
+    YAML::Node cfg = YAML::Load("{name: lava_crossing, obs: vector}");
+    return envs::make_env(ConfigReader(cfg, "env"));
+  };
+  auto plain = build_run_from_file(path, ov, "", nullptr);
+  RunHooks hooks;
+  hooks.eval_env = [lava](const Env&) { return std::make_unique<FlakyEnv>(lava(), std::set<int>{1, 2, 9}); };
+  auto flaky = build_run_from_file(path, ov, "", nullptr, hooks);
+  std::vector<std::string> drops;
+  plain.trainer->log = nullptr;
+  flaky.trainer->log = [&drops](const std::string& line) {
+    if (line.rfind("dropped", 0) == 0) drops.push_back(line);
+  };
+  plain.trainer->iterate(), flaky.trainer->iterate();
+  EXPECT_EQ(flaky.trainer->dropped_episodes(), 3);
+  EXPECT_EQ(drops, std::vector<std::string>(3, "dropped an estimator episode (rerunning it): flaky env: lost step"));
+  // The same rollouts (returns and lengths) and so the same dual step and training.
+  for (const char* key : {"estimate_return_main", "estimate_return_aux", "estimate_env_steps"}) {
+    SCOPED_TRACE(key);
+    auto stat = [key](const Trainer& t) {
+      for (auto& kv : t.iteration_stats())
+        if (kv.first == key) return kv.second;
+      return std::nan("");
+    };
+    ASSERT_TRUE(std::isfinite(stat(*plain.trainer)));
+    EXPECT_EQ(stat(*plain.trainer), stat(*flaky.trainer));
+  }
+  EXPECT_EQ(plain.trainer->algorithm().lambda(), flaky.trainer->algorithm().lambda());
+  EXPECT_EQ(probe(*plain.trainer, 100), probe(*flaky.trainer, 100));
+}
+
 TEST(Training, LostTrainingEpisodesAreDroppedAndRetried) {
   const auto path = write_tmp("tgrl_flaky_train.yaml", kTinyRun);
   // The first three step calls are lost (so each loses a whole attempt, at its first step), in
