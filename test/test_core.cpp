@@ -446,6 +446,16 @@ std::string empty_tmp_dir(const std::string& name) {  // a path under the temp f
   fs::remove_all(d);
   return d;
 }
+double iteration_stat(const Trainer& t, const std::string& key) {  // NaN if the last iteration has none
+  for (auto& kv : t.iteration_stats())
+    if (kv.first == key) return kv.second;
+  return std::nan("");
+}
+void collect_drop_lines(Trainer& t, std::vector<std::string>& lines) {  // the trainer's "dropped ..." log lines
+  t.log = [&lines](const std::string& line) {
+    if (line.rfind("dropped", 0) == 0) lines.push_back(line);
+  };
+}
 std::string slurp(const std::string& path) {  // a whole file, byte for byte
   std::ifstream f(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(f), {});
@@ -534,11 +544,7 @@ TEST(GreedyEstimator, TrainerRollsOutBothPoliciesAndResumesExactly) {
   const int64_t steps_at_2 = a.trainer->env_steps();
   fs::create_directories(dir_b);
   fs::copy_file(a.trainer->checkpoint_path(), dir_b + "/checkpoint.tgrl");
-  auto stat = [&](const std::string& key) {
-    for (auto& kv : a.trainer->iteration_stats())
-      if (kv.first == key) return kv.second;
-    return std::nan("");
-  };
+  auto stat = [&](const std::string& key) { return iteration_stat(*a.trainer, key); };
   // 3 seeds x 2 policies, each at least one step; not counted in the training env steps
   EXPECT_GE(stat("estimate_env_steps"), 6.0);
   bool differed = false;
@@ -949,9 +955,7 @@ TEST(Training, LostEvaluationEpisodesAreRerunWithTheSameSeed) {
   auto flaky = build_run_from_file(path, {}, "", nullptr, hooks);
   std::vector<std::string> drops;  // what the trainer logs about the losses
   plain.trainer->log = nullptr;
-  flaky.trainer->log = [&drops](const std::string& line) {
-    if (line.rfind("dropped", 0) == 0) drops.push_back(line);
-  };
+  collect_drop_lines(*flaky.trainer, drops);
   for (int i = 0; i < 2; ++i) plain.trainer->iterate(), flaky.trainer->iterate();
   ASSERT_NE(plain.trainer->last_eval(), nullptr);
   ASSERT_NE(flaky.trainer->last_eval(), nullptr);
@@ -992,22 +996,15 @@ TEST(Training, LostEstimatorEpisodesAreRerunWithTheSameSeed) {
   auto flaky = build_run_from_file(path, ov, "", nullptr, hooks);
   std::vector<std::string> drops;
   plain.trainer->log = nullptr;
-  flaky.trainer->log = [&drops](const std::string& line) {
-    if (line.rfind("dropped", 0) == 0) drops.push_back(line);
-  };
+  collect_drop_lines(*flaky.trainer, drops);
   plain.trainer->iterate(), flaky.trainer->iterate();
   EXPECT_EQ(flaky.trainer->dropped_episodes(), 3);
   EXPECT_EQ(drops, std::vector<std::string>(3, "dropped an estimator episode (rerunning it): flaky env: lost step"));
   // The same rollouts (returns and lengths) and so the same dual step and training.
   for (const char* key : {"estimate_return_main", "estimate_return_aux", "estimate_env_steps"}) {
     SCOPED_TRACE(key);
-    auto stat = [key](const Trainer& t) {
-      for (auto& kv : t.iteration_stats())
-        if (kv.first == key) return kv.second;
-      return std::nan("");
-    };
-    ASSERT_TRUE(std::isfinite(stat(*plain.trainer)));
-    EXPECT_EQ(stat(*plain.trainer), stat(*flaky.trainer));
+    ASSERT_TRUE(std::isfinite(iteration_stat(*plain.trainer, key)));
+    EXPECT_EQ(iteration_stat(*plain.trainer, key), iteration_stat(*flaky.trainer, key));
   }
   EXPECT_EQ(plain.trainer->algorithm().lambda(), flaky.trainer->algorithm().lambda());
   EXPECT_EQ(probe(*plain.trainer, 100), probe(*flaky.trainer, 100));
@@ -1028,9 +1025,7 @@ TEST(Training, LostTrainingEpisodesAreDroppedAndRetried) {
     if (collectors == "2") hooks.collector_env = [flaky](size_t, const Env& e) { return flaky(e); };
     auto run = build_run_from_file(path, {"train.collectors=" + collectors}, "", nullptr, hooks);
     std::vector<std::string> drops;
-    run.trainer->log = [&drops](const std::string& line) {
-      if (line.rfind("dropped", 0) == 0) drops.push_back(line);
-    };
+    collect_drop_lines(*run.trainer, drops);
     run.trainer->iterate();
     EXPECT_EQ(run.trainer->dropped_episodes(), 3);
     EXPECT_EQ(drops, std::vector<std::string>(3, "dropped an episode: flaky env: lost step"));
