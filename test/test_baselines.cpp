@@ -228,6 +228,25 @@ TEST(Baselines, RefuseBadKeys) {
   }
 }
 
+// ---------------------------------------------------------------- TGRL's imitation critic
+TEST(Tgrl, ImitationGammaIsTheHorizonOfTheImitationCritic) {
+  // Random actions in episodes whose teacher says t % 4: Q_I, the clipped cross-entropy of the
+  // steps after this one, is negative at the default discount and 0 at imitation_gamma 0 (the
+  // teacher term is then the current step's only).
+  double q_i[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    std::mt19937_64 rng(5);
+    ToyEpisodes toy(rng);
+    auto algo = make(std::string("{name: tgrl, net: {lstm: 16, mlp: [16]}") + (k ? ", imitation_gamma: 0}" : "}"));
+    Stats st;
+    for (int u = 0; u < 300; ++u) st = algo->update(toy.buf.sample(4, 0.9, rng));
+    q_i[k] = stat(st, "q_i");
+  }
+  EXPECT_LT(q_i[0], -2.0);  // -3.6 when written
+  EXPECT_NEAR(q_i[1], 0.0, 0.1);
+  EXPECT_NE(error_of("{name: tgrl, imitation_gamma: 1.5}").find("out of range"), std::string::npos);
+}
+
 // ---------------------------------------------------------------- end to end, exact resume
 
 class EndToEnd : public ::testing::TestWithParam<std::string> {};

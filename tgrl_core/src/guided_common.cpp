@@ -14,6 +14,7 @@ void SacCommonConfig::read(ConfigReader& r) {
   ce_clip = r.get_double("ce_clip", ce_clip, 0.0, 1000.0);
   grad_clip = r.get_double("grad_clip", grad_clip, 0.0, 1e9);
   soft_q = r.get_bool("soft_q", soft_q);
+  imitation_gamma = r.get_double("imitation_gamma", gamma_i(), 0.0, 1.0);
   net = NetConfig::from(r.child("net"), net);
 }
 

@@ -48,6 +48,11 @@ struct SacCommonConfig {
   double ce_clip = 18.0;  // log pi_bar clipped to [-ce_clip, ce_clip]
   double grad_clip = 0.0; // max gradient norm (0: off)
   bool soft_q = false;    // entropy bonus inside the Q_R target (SAC's soft values)
+  /// Discount of the imitation critic Q_I (the teacher's cross-entropy over future steps);
+  /// `read` sets it to `gamma` unless `imitation_gamma` is given. 0: the teacher term is the
+  /// current step's cross-entropy only (a diagnostic; the paper's objective sums it over time).
+  double imitation_gamma = -1.0;
+  double gamma_i() const { return imitation_gamma < 0.0 ? gamma : imitation_gamma; }
   NetConfig net;
   /// Reads the keys above (the current values are the defaults); `net` from the `net:` child.
   void read(ConfigReader& r);

@@ -160,7 +160,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       {
         torch::NoGradGuard ng;
         auto qt = nets_.q_i_tgt->forward(in).index_select(0, nxt);
-        y_i = not_done * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
+        y_i = (1.0 - done) * cfg_.gamma_i() * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
       }
       auto qc = q_i.index_select(0, cur);
       for (int64_t h = 0; h < 2; ++h)
@@ -186,6 +186,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   if (has_imitation_) {
     auto qi = twin_min(q_i.detach().index_select(0, cur), 0, K_);
     q_mix = q_mix + c * (log_t.index_select(0, cur) + qi);
+    st.emplace_back("q_i", (p_c.detach() * qi).sum(1).mean().item<double>());  // E_pi[Q_I]: the future cross-entropy
   }
   auto loss_pi = actor_loss(view, (p_c * (beta * logp_c - q_mix)).sum(1), logp_c, st);
   nets_.opt_pi->zero_grad();
