@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "networks.hpp"
+#include "tgrl_core/algorithm.hpp"
 #include "tgrl_core/config.hpp"
 #include "tgrl_core/lagrange.hpp"
 #include "tgrl_core/replay_buffer.hpp"
@@ -101,6 +102,30 @@ class GuidanceControl {
   std::vector<std::pair<PolicyId, double>> est_;  // the greedy estimator's returns for end_iteration
   Guidance g_;
   LagrangeMultiplier lagrange_;
+};
+
+/// What both guided SACs share as an Algorithm: the name, the guidance and its GuidanceControl,
+/// to which the dual-state overrides forward (the learners add the networks and the updates).
+class GuidedLearner : public Algorithm {
+ public:
+  GuidedLearner(std::string name, const AlgorithmContext& ctx, const Guidance& g)
+      : name_(std::move(name)), ctx_(ctx), g_(g), control_(g) {}
+  std::string name() const override { return name_; }
+  bool collects_with_aux() const override { return g_.has_aux(); }
+  bool needs_teacher() const override { return g_.needs_teacher(); }
+  void end_iteration(const std::vector<const Episode*>& collected) override { control_.end_iteration(collected); }
+  int64_t estimate_episodes() const override { return control_.estimate_episodes(); }
+  void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) override {
+    control_.set_estimate_returns(main, aux);
+  }
+  double coef() const override { return control_.coef(); }
+  double lambda() const override { return control_.lambda(); }
+
+ protected:
+  std::string name_;
+  AlgorithmContext ctx_;
+  Guidance g_;
+  GuidanceControl control_;
 };
 
 using ModuleList = std::vector<std::pair<const char*, SeqNet*>>;

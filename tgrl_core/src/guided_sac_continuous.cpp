@@ -208,8 +208,8 @@ std::string actor_file_mismatch(const ActorFile& m, const ObsSpec& obs, const st
 // ------------------------------------------------------------------ learner
 GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContext& ctx, ContinuousSacConfig cfg,
                                          Guidance g)
-    : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), scale_(ctx.action), n_(ctx.action.n),
-      gen_(at::detail::createCPUGenerator(ctx.seed)), control_(g) {
+    : GuidedLearner(std::move(name), ctx, g), cfg_(cfg), scale_(ctx.action), n_(ctx.action.n),
+      gen_(at::detail::createCPUGenerator(ctx.seed)) {
   torch::manual_seed(ctx.seed);
   nets_.build(ctx.obs, g_, cfg.net, cfg.lr, n_, 2 * n_, 1, n_, cfg.independent_twins ? 2 : 1);
   if (cfg.actor_warmup_updates > 0 && g_.kind == Guidance::Kind::TslSupervised)

@@ -113,21 +113,11 @@ struct InitPolicyError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class GuidedSacContinuous : public Algorithm {
+class GuidedSacContinuous : public GuidedLearner {
  public:
   GuidedSacContinuous(std::string name, const AlgorithmContext& ctx, ContinuousSacConfig cfg, Guidance g);
-  std::string name() const override { return name_; }
-  bool collects_with_aux() const override { return g_.has_aux(); }
-  bool needs_teacher() const override { return g_.needs_teacher(); }
   std::unique_ptr<Actor> make_actor(PolicyId which) override;
   Stats update(const SequenceBatch& batch) override;
-  void end_iteration(const std::vector<const Episode*>& collected) override { control_.end_iteration(collected); }
-  int64_t estimate_episodes() const override { return control_.estimate_episodes(); }
-  void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) override {
-    control_.set_estimate_returns(main, aux);
-  }
-  double coef() const override { return control_.coef(); }
-  double lambda() const override { return control_.lambda(); }
   std::string save_state() const override;
   void load_state(const std::string& bytes) override;
   void save_policy(const std::string& path) const override;
@@ -140,15 +130,11 @@ class GuidedSacContinuous : public Algorithm {
   Sample sample(SeqNet& net, const PackedInput& in);
   void load_init_policy(const std::string& path);  // throws InitPolicyError
   PackedInput to_input(const SequenceBatch& b) const;
-  std::string name_;
-  AlgorithmContext ctx_;
   ContinuousSacConfig cfg_;
-  Guidance g_;
   ActionScale scale_;
   int64_t n_;
   GuidedNetworks nets_;
   at::Generator gen_;  // the update's noise (its state is checkpointed)
-  GuidanceControl control_;
   int64_t updates_ = 0;
 };
 

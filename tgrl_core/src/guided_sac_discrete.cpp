@@ -53,7 +53,7 @@ class SeqActor : public Actor {
 
 GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& ctx, DiscreteSacConfig cfg,
                                      Guidance g)
-    : name_(std::move(name)), ctx_(ctx), cfg_(cfg), g_(g), K_(ctx.action.n), control_(g) {
+    : GuidedLearner(std::move(name), ctx, g), cfg_(cfg), K_(ctx.action.n) {
   if (!ctx.action.discrete()) throw std::invalid_argument(name_ + ": needs a discrete action space");
   has_aux_ = g_.has_aux();
   has_imitation_ = g_.has_imitation();
@@ -235,10 +235,6 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     st.emplace_back("q_gap", (top.select(1, 0) - top.select(1, 1)).mean().item<double>());
   }
   return st;
-}
-
-void GuidedSacDiscrete::end_iteration(const std::vector<const Episode*>& collected) {
-  control_.end_iteration(collected);
 }
 
 std::string GuidedSacDiscrete::save_state() const {

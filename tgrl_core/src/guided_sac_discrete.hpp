@@ -36,21 +36,11 @@ struct DiscreteSacConfig : SacCommonConfig {
   static DiscreteSacConfig from(ConfigReader& r);
 };
 
-class GuidedSacDiscrete : public Algorithm {
+class GuidedSacDiscrete : public GuidedLearner {
  public:
   GuidedSacDiscrete(std::string name, const AlgorithmContext& ctx, DiscreteSacConfig cfg, Guidance g);
-  std::string name() const override { return name_; }
-  bool collects_with_aux() const override { return has_aux_; }
-  bool needs_teacher() const override { return g_.needs_teacher(); }
   std::unique_ptr<Actor> make_actor(PolicyId which) override;
   Stats update(const SequenceBatch& batch) override;
-  void end_iteration(const std::vector<const Episode*>& collected) override;
-  int64_t estimate_episodes() const override { return control_.estimate_episodes(); }
-  void set_estimate_returns(const std::vector<double>& main, const std::vector<double>& aux) override {
-    control_.set_estimate_returns(main, aux);
-  }
-  double coef() const override { return control_.coef(); }
-  double lambda() const override { return control_.lambda(); }
   std::string save_state() const override;
   void load_state(const std::string& bytes) override;
   void save_policy(const std::string& path) const override;
@@ -84,14 +74,10 @@ class GuidedSacDiscrete : public Algorithm {
   std::unique_ptr<Actor> seq_actor(SeqNet net) const;
   PackedInput to_input(const SequenceBatch& b) const;
 
-  std::string name_;
-  AlgorithmContext ctx_;
   DiscreteSacConfig cfg_;
-  Guidance g_;
   int64_t K_;
   bool has_aux_, has_imitation_, has_reward_critic_;
   GuidedNetworks nets_;
-  GuidanceControl control_;
   int64_t updates_ = 0;
 };
 
