@@ -349,7 +349,8 @@ Stats GuidedSacContinuous::update(const SequenceBatch& b) {
     }
     if (g_.has_imitation()) {
       auto qt = nets_.q_i_tgt->head_with(nets_.q_i_tgt->trunk(in).index_select(0, nxt), xn);
-      y_i = (1.0 - done) * cfg_.gamma_i() * (log_teacher(xn, nxt) + twin(qt, 0));
+      const auto not_done_i = (1.0 - done) * cfg_.gamma_i();  // Q_I's own discount (imitation_gamma)
+      y_i = not_done_i * (log_teacher(xn, nxt) + twin(qt, 0));
     }
   }
   if (g_.has_reward_critic()) f_r = nets_.q_r->trunk(in).index_select(0, cur);

@@ -160,7 +160,8 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       {
         torch::NoGradGuard ng;
         auto qt = nets_.q_i_tgt->forward(in).index_select(0, nxt);
-        y_i = (1.0 - done) * cfg_.gamma_i() * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
+        const auto not_done_i = (1.0 - done) * cfg_.gamma_i();  // Q_I's own discount (imitation_gamma)
+        y_i = not_done_i * (pn * (log_t.index_select(0, nxt) + twin_min(qt, 0, K_))).sum(1);
       }
       auto qc = q_i.index_select(0, cur);
       for (int64_t h = 0; h < 2; ++h)
