@@ -124,7 +124,7 @@ class GuidedLearner : public Algorithm {
  protected:
   std::string name_;
   AlgorithmContext ctx_;
-  Guidance g_;
+  const Guidance g_;  // fixed at construction: the learners read what exists from it
   GuidanceControl control_;
 };
 

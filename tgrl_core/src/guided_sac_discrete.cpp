@@ -55,9 +55,6 @@ GuidedSacDiscrete::GuidedSacDiscrete(std::string name, const AlgorithmContext& c
                                      Guidance g)
     : GuidedLearner(std::move(name), ctx, g), cfg_(cfg), K_(ctx.action.n) {
   if (!ctx.action.discrete()) throw std::invalid_argument(name_ + ": needs a discrete action space");
-  has_aux_ = g_.has_aux();
-  has_imitation_ = g_.has_imitation();
-  has_reward_critic_ = g_.has_reward_critic();
   torch::manual_seed(ctx.seed);
   nets_.build(ctx.obs, g_, cfg.net, cfg.lr, K_, K_, K_, 0);
 }
@@ -68,7 +65,7 @@ std::unique_ptr<Actor> GuidedSacDiscrete::seq_actor(SeqNet net) const {
 
 std::unique_ptr<Actor> GuidedSacDiscrete::make_actor(PolicyId which) {
   if (which == PolicyId::Aux) {
-    if (!has_aux_) throw std::logic_error(name_ + " has no auxiliary policy");
+    if (!g_.has_aux()) throw std::logic_error(name_ + " has no auxiliary policy");
     return seq_actor(nets_.pi_aux);
   }
   return seq_actor(nets_.pi);
@@ -117,7 +114,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   }
 
   torch::Tensor logp_a, p_a;
-  if (has_aux_) {
+  if (g_.has_aux()) {
     logp_a = torch::log_softmax(nets_.pi_aux->forward(in), 1);
     p_a = logp_a.exp();
   }
@@ -133,14 +130,14 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
       logpn = logp.index_select(0, nxt);
     }
     const auto not_done = (1.0 - done) * gamma;
-    if (has_reward_critic_) {
+    if (g_.has_reward_critic()) {
       q_r = nets_.q_r->forward(in);
       torch::Tensor y_ra;
       {
         torch::NoGradGuard ng;
         auto qt = nets_.q_r_tgt->forward(in).index_select(0, nxt);
         y_r = rew + not_done * (pn * (twin_min(qt, 0, K_) - beta_q * logpn)).sum(1);
-        if (has_aux_) {
+        if (g_.has_aux()) {
           // Task values without the entropy bonus: the estimator compares J_R, and a soft value
           // would credit the more random policy with its entropy.
           auto pan = p_a.index_select(0, nxt);
@@ -149,12 +146,12 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
         }
       }
       auto qc = q_r.index_select(0, cur);
-      for (int64_t h = 0; h < (has_aux_ ? 6 : 2); ++h) {
+      for (int64_t h = 0; h < (g_.has_aux() ? 6 : 2); ++h) {
         auto qh = qc.narrow(1, h * K_, K_).gather(1, act).squeeze(1);
         critic_loss = critic_loss + torch::mse_loss(qh, h < 2 ? y_r : (h < 4 ? y_rm : y_ra));
       }
     }
-    if (has_imitation_) {
+    if (g_.has_imitation()) {
       q_i = nets_.q_i->forward(in);
       torch::Tensor y_i;
       {
@@ -170,8 +167,8 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
     nets_.opt_q->zero_grad();
     critic_loss.backward();
     if (cfg_.grad_clip > 0) {
-      if (has_reward_critic_) torch::nn::utils::clip_grad_norm_(nets_.q_r->parameters(), cfg_.grad_clip);
-      if (has_imitation_) torch::nn::utils::clip_grad_norm_(nets_.q_i->parameters(), cfg_.grad_clip);
+      if (g_.has_reward_critic()) torch::nn::utils::clip_grad_norm_(nets_.q_r->parameters(), cfg_.grad_clip);
+      if (g_.has_imitation()) torch::nn::utils::clip_grad_norm_(nets_.q_i->parameters(), cfg_.grad_clip);
     }
     nets_.opt_q->step();
   }
@@ -180,11 +177,11 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   auto p_c = p.index_select(0, cur), logp_c = logp.index_select(0, cur);
   torch::Tensor q_mix = torch::zeros({M, K_});
   torch::Tensor qr_main;
-  if (has_reward_critic_) {
+  if (g_.has_reward_critic()) {
     qr_main = twin_min(q_r.detach().index_select(0, cur), 0, K_);
     q_mix = q_mix + qr_main;
   }
-  if (has_imitation_) {
+  if (g_.has_imitation()) {
     auto qi = twin_min(q_i.detach().index_select(0, cur), 0, K_);
     q_mix = q_mix + c * (log_t.index_select(0, cur) + qi);
     st.emplace_back("q_i", (p_c.detach() * qi).sum(1).mean().item<double>());  // E_pi[Q_I]: the future cross-entropy
@@ -197,7 +194,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   after_actor(view, p_c.detach(), st);
 
   double loss_aux = 0, diff = 0, ndiff = 0;
-  if (has_aux_) {
+  if (g_.has_aux()) {
     auto pa_c = p_a.index_select(0, cur), logpa_c = logp_a.index_select(0, cur);
     auto l = (pa_c * (beta * logpa_c - qr_main)).sum(1).mean();
     nets_.opt_aux->zero_grad();
@@ -220,8 +217,8 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   }
 
   // ---- targets
-  if (has_reward_critic_) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
-  if (has_imitation_) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
+  if (g_.has_reward_critic()) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
+  if (g_.has_imitation()) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
   ++updates_;
   control_.on_update();
 
@@ -231,7 +228,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   st.emplace_back("entropy", -(p_c * logp_c).sum(1).mean().item<double>());
   st.emplace_back("diff", diff);
   st.emplace_back("diff_norm", ndiff);
-  if (has_reward_critic_ && K_ >= 2) {  // the margin the greedy policy reads: best minus second-best Q_R
+  if (g_.has_reward_critic() && K_ >= 2) {  // the margin the greedy policy reads: best minus second-best Q_R
     auto top = std::get<0>(qr_main.topk(2, 1));
     st.emplace_back("q_gap", (top.select(1, 0) - top.select(1, 1)).mean().item<double>());
   }

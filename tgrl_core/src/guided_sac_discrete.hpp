@@ -76,7 +76,6 @@ class GuidedSacDiscrete : public GuidedLearner {
 
   DiscreteSacConfig cfg_;
   int64_t K_;
-  bool has_aux_, has_imitation_, has_reward_critic_;
   GuidedNetworks nets_;
   int64_t updates_ = 0;
 };
