@@ -114,6 +114,11 @@ void GuidedNetworks::build(const ObsSpec& obs, const Guidance& g, const NetConfi
   if (!q_params.empty()) opt_q = std::make_unique<torch::optim::Adam>(q_params, torch::optim::AdamOptions(lr));
 }
 
+void GuidedNetworks::soft_update_critics(double tau) {
+  if (q_r) soft_update(*q_r_tgt, *q_r, tau);
+  if (q_i) soft_update(*q_i_tgt, *q_i, tau);
+}
+
 ModuleList GuidedNetworks::modules() {
   return {{"pi", &pi},   {"pi_aux", &pi_aux},   {"q_r", &q_r}, {"q_r_tgt", &q_r_tgt},
           {"q_i", &q_i}, {"q_i_tgt", &q_i_tgt}, {"pi_imit", &pi_imit}, {"q_f", &q_f}, {"q_f_tgt", &q_f_tgt}};

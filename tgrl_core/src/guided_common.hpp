@@ -145,6 +145,9 @@ struct GuidedNetworks {
   /// gives the critics that many independent MLP heads (SeqNet head_groups; head_width 1 only).
   void build(const ObsSpec& obs, const Guidance& g, const NetConfig& net, double lr, int64_t action_in,
              int64_t pi_out, int64_t head_width, int64_t critic_extra, int64_t critic_groups = 1);
+  /// Polyak step (weight `tau`) of the targets of the critics that exist, Q_R's then Q_I's (the
+  /// baselines' Q_f is stepped by its own learner).
+  void soft_update_critics(double tau);
   ModuleList modules();
   OptimizerList optimizers();
 };

@@ -217,8 +217,7 @@ Stats GuidedSacDiscrete::update(const SequenceBatch& b) {
   }
 
   // ---- targets
-  if (g_.has_reward_critic()) soft_update(*nets_.q_r_tgt, *nets_.q_r, cfg_.tau);
-  if (g_.has_imitation()) soft_update(*nets_.q_i_tgt, *nets_.q_i, cfg_.tau);
+  nets_.soft_update_critics(cfg_.tau);
   ++updates_;
   control_.on_update();
 
