@@ -104,3 +104,34 @@ assert all(r['episodes'] == 3 and r['seed_base'] == 7000000 for r in d['selectio
 assert d['overrides'] == ['env.goal_max_angle=0.5']\"; \
    mkdir -p empty; ! /usr/bin/python3 $p empty $o 2>err.txt; grep -q 'keep_policies' err.txt; \
    ! /usr/bin/python3 $p pk --pick-seed-base 5 --test-seed-base 5 $o 2>err.txt; grep -q 'must differ' err.txt")
+
+# tgrl_eval: a run's final evaluation repeated from its policy.pt gives final_eval.json's numbers,
+# one CSV row per episode; sampled episodes are the same from policy.pt, from policy.pt loaded
+# into a learner of another seed (other initial weights) and from the checkpoint; a policy for
+# another network, a missing file and a bad --seeds are refused with the reason; a hand policy
+# loads into a learner with its observation and is refused by one without.
+add_test(NAME eval_tool COMMAND bash -c
+  "set -e; rm -rf ev1; t=$<TARGET_FILE:tgrl_train>; e=$<TARGET_FILE:tgrl_eval>; \
+   $t --config ${PROJECT_SOURCE_DIR}/config/tiger_door/tgrl.yaml --out ev1 train.env_steps=600 \
+      train.updates_per_iter=20 train.eval_episodes=3 train.final_eval_episodes=6 train.keep_policies=true > log.txt; \
+   $e --run ev1 --csv ev.csv > out1.txt; \
+   $e --run ev1 --sample --csv s1.csv > /dev/null; $e --run ev1 --sample --csv s2.csv seed=9 > /dev/null; \
+   $e --run ev1 --sample --csv s3.csv --checkpoint ev1/checkpoint.tgrl > /dev/null; cmp s1.csv s2.csv; cmp s1.csv s3.csv; \
+   p=$(ls ev1/policies | head -n 1); $e --run ev1 --policy ev1/policies/$p --seeds 5 --episodes 4 | grep -q '^episodes 4 '; \
+   /usr/bin/python3 -c \"import json, csv, re; f=json.load(open('ev1/final_eval.json')); o=open('out1.txt').read(); \
+m=re.search(r'^episodes (\\\\d+)  success ([0-9.]+)  mean_return (\\\\S+)  mean_length (\\\\S+)', o); assert m, o; \
+assert int(m.group(1)) == f['episodes'] == 6, (o, f); assert abs(float(m.group(2)) - f['success_rate']) < 1e-4, (o, f); \
+assert abs(float(m.group(3)) - f['mean_return']) < 1e-3 * max(1, abs(f['mean_return'])), (o, f); \
+assert abs(float(m.group(4)) - f['mean_length']) < 1e-3 * f['mean_length'], (o, f); \
+rows=list(csv.DictReader(open('ev.csv'))); assert len(rows) == 6, rows; \
+assert [int(r['seed']) for r in rows] == [2000000011 + i for i in range(6)], rows; \
+assert all(r['outcome'] in ('success', 'terminal', 'time_limit') for r in rows), rows; \
+assert all(len(r['actions']) == int(r['length']) and set(r['actions']) <= set('0123') for r in rows), rows; \
+assert sum(r['outcome'] == 'success' for r in rows) == round(6 * f['success_rate']); \
+assert len(list(csv.DictReader(open('s1.csv')))) == 6\"; \
+   ! $e --run ev1 algo.net.lstm=64 2>err.txt; grep -q \"policy file 'ev1/policy.pt': made for another network\" err.txt; \
+   ! $e --run ev1 --policy ev1/nothing.pt 2>err.txt; grep -q 'nothing.pt.*does not exist' err.txt; \
+   ! $e --run ev1 --seeds 12x 2>err.txt; grep -q -- '--seeds' err.txt; \
+   h=${PROJECT_SOURCE_DIR}/config/hand_pen; \
+   ! $e --config $h/tgrl.yaml --policy $h/teacher_policy_v4.pt 2>err.txt; grep -q 'saved for observations of shape' err.txt; \
+   $e --config $h/teacher.yaml --policy $h/teacher_policy_v4.pt --episodes 2 | grep -q '^episodes 2 '")

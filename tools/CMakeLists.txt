@@ -27,6 +27,11 @@ target_link_libraries(tgrl_bench_env tgrl_envs CLI11::CLI11)
 add_executable(tgrl_teacher_eval tgrl_teacher_eval.cpp)
 target_link_libraries(tgrl_teacher_eval tgrl_envs CLI11::CLI11)
 
+# A saved student policy evaluated again (a run's final evaluation, or other seeds / sampled
+# actions), with one row per episode.
+add_executable(tgrl_eval tgrl_eval.cpp)
+target_link_libraries(tgrl_eval tgrl_run CLI11::CLI11)
+
 # A checkpoint's sections and counters; a copy without the replay buffer to move a run between machines.
 add_executable(tgrl_checkpoint tgrl_checkpoint.cpp)
 target_link_libraries(tgrl_checkpoint tgrl_core CLI11::CLI11)

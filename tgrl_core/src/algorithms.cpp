@@ -78,6 +78,10 @@ const AlgorithmRegistry& algorithm_registry() {
   return reg;
 }
 
+void Algorithm::load_policy(const std::string& path) {
+  throw std::runtime_error(name() + " cannot load a saved policy ('" + path + "')");
+}
+
 std::unique_ptr<Algorithm> make_algorithm(const AlgorithmContext& ctx, ConfigReader section) {
   const std::string name = section.get_string("name", "tgrl");
   if (!algorithm_registry().contains(name))

@@ -218,6 +218,12 @@ GuidedSacContinuous::GuidedSacContinuous(std::string name, const AlgorithmContex
 }
 
 void GuidedSacContinuous::load_init_policy(const std::string& path) {
+  copy_actor_file(path, cfg_.init_policy_new_inputs, true);
+}
+
+void GuidedSacContinuous::load_policy(const std::string& path) { copy_actor_file(path, 0, false); }
+
+void GuidedSacContinuous::copy_actor_file(const std::string& path, int64_t extra_inputs, bool into_aux) {
   auto fail = [&](const std::string& what) { return InitPolicyError("policy file '" + path + "': " + what); };
   ActorFile m;
   SeqNet src = [&] {
@@ -227,7 +233,7 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
       throw InitPolicyError(e.what());
     }
   }();
-  const int64_t extra = cfg_.init_policy_new_inputs;
+  const int64_t extra = extra_inputs;
   if (extra > 0) {
     if (ctx_.obs.is_image() || m.obs.is_image())
       throw fail("init_policy_new_inputs needs flat observations, not images");
@@ -257,7 +263,7 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
     }
   };
   copy(*nets_.pi);
-  if (nets_.pi_aux) copy(*nets_.pi_aux);
+  if (into_aux && nets_.pi_aux) copy(*nets_.pi_aux);
 }
 
 std::unique_ptr<Actor> GuidedSacContinuous::make_actor(PolicyId which) {

@@ -121,6 +121,7 @@ class GuidedSacContinuous : public GuidedLearner {
   std::string save_state() const override;
   void load_state(const std::string& bytes) override;
   void save_policy(const std::string& path) const override;
+  void load_policy(const std::string& path) override;  // throws InitPolicyError (a runtime_error)
   double gamma() const override { return cfg_.gamma; }
 
  private:
@@ -129,6 +130,9 @@ class GuidedSacContinuous : public GuidedLearner {
   };
   Sample sample(SeqNet& net, const PackedInput& in);
   void load_init_policy(const std::string& path);  // throws InitPolicyError
+  /// Checks an actor file against this learner (observation, or it minus `extra_inputs` new ones;
+  /// actions; network; log_std bounds) and copies its weights into pi, and into pi_R if `into_aux`.
+  void copy_actor_file(const std::string& path, int64_t extra_inputs, bool into_aux);
   PackedInput to_input(const SequenceBatch& b) const;
   ContinuousSacConfig cfg_;
   ActionScale scale_;

@@ -1,5 +1,6 @@
 #include "guided_sac_discrete.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 namespace tgrl {
@@ -249,6 +250,31 @@ void GuidedSacDiscrete::save_policy(const std::string& path) const {
   torch::serialize::OutputArchive ar;
   nets_.pi->save(ar);
   ar.save_to(path);
+}
+
+void GuidedSacDiscrete::load_policy(const std::string& path) {
+  auto fail = [&](const std::string& what) { return std::runtime_error("policy file '" + path + "': " + what); };
+  if (!std::filesystem::is_regular_file(path)) throw fail("does not exist");
+  // Read into a scratch network of this policy's shape, so a file for another network is refused
+  // with the policy untouched (torch's load replaces tensors without comparing their shapes).
+  SeqNet loaded(ctx_.obs, K_, K_, cfg_.net);
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(path);
+    loaded->load(ar);
+  } catch (const std::exception& e) {
+    const std::string w = e.what();
+    throw fail("not a discrete policy saved by save_policy (" + w.substr(0, w.find('\n')) + ")");
+  }
+  const auto src = loaded->named_parameters();
+  auto dst = nets_.pi->named_parameters();
+  if (src.size() != dst.size()) throw fail("made for another network (net: recurrent, lstm, embeddings, mlp)");
+  for (const auto& item : dst) {
+    const torch::Tensor* t = src.find(item.key());
+    if (!t || t->sizes() != item.value().sizes())
+      throw fail("made for another network or observation: parameter '" + item.key() + "' differs");
+  }
+  hard_update(*nets_.pi, *loaded);
 }
 
 }  // namespace tgrl

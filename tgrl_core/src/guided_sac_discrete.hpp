@@ -44,6 +44,7 @@ class GuidedSacDiscrete : public GuidedLearner {
   std::string save_state() const override;
   void load_state(const std::string& bytes) override;
   void save_policy(const std::string& path) const override;
+  void load_policy(const std::string& path) override;
   double gamma() const override { return cfg_.gamma; }
 
  protected:

@@ -60,6 +60,11 @@ class PbrsDiscrete : public GuidedSacDiscrete {
     (shaping_ ? nets_.pi : nets_.pi_imit)->save(ar);
     ar.save_to(path);
   }
+  /// Into pi (pi_f has the same shape), and the main actor acts with pi from then on.
+  void load_policy(const std::string& path) override {
+    GuidedSacDiscrete::load_policy(path);
+    shaping_ = true;
+  }
   void end_iteration(const std::vector<const Episode*>& collected) override {
     for (const Episode* e : collected) steps_ += e->length();
     if (!shaping_ && steps_ >= imitation_steps_) shaping_ = true;

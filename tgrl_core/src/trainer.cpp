@@ -49,8 +49,6 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
-constexpr uint64_t kEvalSeedBase = 1000000007ULL;   // the same evaluation episodes for every run
-constexpr uint64_t kFinalSeedBase = 2000000011ULL;
 constexpr uint64_t kEstimateSeedBase = 3000000019ULL;  // + iteration * 100003 + i: the greedy estimator's episodes
 
 // An episode lost on the way (EpisodeAborted: a remote sim or teacher timed out, a label is
@@ -373,7 +371,8 @@ void Trainer::estimate_rollouts(int64_t k) {
   iter_stats_.emplace_back("estimate_env_steps", static_cast<double>(steps));
 }
 
-EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
+EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base, bool deterministic,
+                             std::vector<EvalEpisode>* detail) {
   auto actor = algo_->make_actor(PolicyId::Main);
   std::mt19937_64 eval_rng(seed_base);  // deterministic actions use no randomness; keep training RNG untouched
   EvalResult r;
@@ -387,7 +386,7 @@ EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
     Episode ep = retry_lost(
         [&](int k) {
           if (k > 0) eval_rng = rng_at_start;
-          return run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), true,
+          return run_episode(*eval_env_, teacher_.get(), *actor, seed_base + static_cast<uint64_t>(i), deterministic,
                              eval_rng, PolicyId::Main, &agree);
         },
         count_dropped(dropped_, log, "an evaluation episode (rerunning it)"));
@@ -395,10 +394,12 @@ EvalResult Trainer::evaluate(int64_t episodes, uint64_t seed_base) {
     r.mean_return += ep.total_return();
     r.mean_length += static_cast<double>(ep.length());
     r.agreement += agree;
-    for (auto& kv : eval_env_->episode_info()) {
+    auto ep_info = eval_env_->episode_info();
+    for (auto& kv : ep_info) {
       if (!info.count(kv.first)) order.push_back(kv.first);
       info[kv.first] += kv.second;
     }
+    if (detail) detail->push_back({seed_base + static_cast<uint64_t>(i), std::move(ep), std::move(ep_info), agree});
   }
   const double n = static_cast<double>(episodes);
   r.episodes = episodes;

@@ -64,6 +64,11 @@ class Algorithm {
   virtual void load_state(const std::string& bytes) = 0;
   /// Saves only the main policy (a deployable student snapshot).
   virtual void save_policy(const std::string& path) const = 0;
+  /// Loads a file written by save_policy (an algorithm of the same config) into the main policy,
+  /// leaving the rest of the learning state as it is: to evaluate a run's saved snapshots
+  /// (tgrl_eval). Throws std::runtime_error naming the file if it is missing, corrupt or made for
+  /// another network; the policy is then unchanged. Default: not supported (throws).
+  virtual void load_policy(const std::string& path);
   virtual double gamma() const = 0;
 };
 

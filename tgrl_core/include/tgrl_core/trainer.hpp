@@ -52,6 +52,19 @@ struct EvalResult {
   double agreement = 0;
 };
 
+/// One episode of an evaluation, for a per-episode record (tgrl_eval --csv).
+struct EvalEpisode {
+  uint64_t seed = 0;
+  Episode episode;
+  std::vector<std::pair<std::string, double>> info;  // Env::episode_info() after it
+  double agreement = 0;
+};
+
+/// Episode seeds of the periodic evaluations (seed i: base + i) and of the final evaluation, the
+/// same for every run and method.
+inline constexpr uint64_t kEvalSeedBase = 1000000007ULL;
+inline constexpr uint64_t kFinalSeedBase = 2000000011ULL;
+
 /// The teacher's per-episode seed for an episode whose env seed is `episode_seed` (run_episode's
 /// derivation; the ROS teacher node uses the same one, so both ways of training agree).
 inline uint64_t teacher_seed(uint64_t episode_seed) { return episode_seed ^ 0x9E3779B97F4A7C15ULL; }
@@ -69,7 +82,11 @@ class Trainer {
   void run();
   /// One iteration (collect, update, dual step, maybe evaluate/checkpoint). False once the budget is spent.
   bool iterate();
-  EvalResult evaluate(int64_t episodes, uint64_t seed_base);
+  /// `episodes` episodes of the main policy on seeds seed_base + i, greedy (or, with
+  /// deterministic false, sampled as when collecting, from an RNG seeded with seed_base); each
+  /// episode is appended to `detail` if given.
+  EvalResult evaluate(int64_t episodes, uint64_t seed_base, bool deterministic = true,
+                      std::vector<EvalEpisode>* detail = nullptr);
   /// Adds a parallel collector (an env and its teacher, which may be null for teacher-free
   /// algorithms) next to the main env; run_setup adds train.collectors - 1 of them.
   void add_collector(std::unique_ptr<Env> env, std::unique_ptr<Teacher> teacher);
@@ -86,6 +103,8 @@ class Trainer {
   Algorithm& algorithm() { return *algo_; }
   const Algorithm& algorithm() const { return *algo_; }
   const TrainConfig& config() const { return cfg_; }
+  /// The evaluation environment (evaluate() runs on it).
+  const Env& eval_env() const { return *eval_env_; }
   // Progress after the last iterate() (the ROS learner publishes it as training statistics).
   int64_t episodes() const { return episodes_; }
   int64_t updates() const { return updates_; }
