@@ -135,3 +135,14 @@ assert len(list(csv.DictReader(open('s1.csv')))) == 6\"; \
    h=${PROJECT_SOURCE_DIR}/config/hand_pen; \
    ! $e --config $h/tgrl.yaml --policy $h/teacher_policy_v4.pt 2>err.txt; grep -q 'saved for observations of shape' err.txt; \
    $e --config $h/teacher.yaml --policy $h/teacher_policy_v4.pt --episodes 2 | grep -q '^episodes 2 '")
+
+# scripts/episode_loops.py on a hand-made tgrl_eval CSV: a left-right oscillation after 4 steps,
+# one action forever, a short episode that cannot show a loop, a success left out by --outcome.
+add_test(NAME episode_loops_script COMMAND bash -c
+  "set -e; a=$(printf '01%.0s' $(seq 40)); b=$(printf '2%.0s' $(seq 70)); \
+   printf 'episode,seed,outcome,return,length,agreement,actions\\n0,10,time_limit,-1,84,0,0120%s\\n1,11,time_limit,-1,70,0,%s\\n2,12,time_limit,-1,8,0,01211111\\n3,13,success,5,3,0,222\\n' $a $b > loops.csv; \
+   /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/episode_loops.py loops.csv > loops.txt; \
+   grep -qx 'episode 0 seed 10 time_limit length 84: period 2 from step 4' loops.txt; \
+   grep -qx 'episode 1 seed 11 time_limit length 70: period 1 from step 0' loops.txt; \
+   grep -qx 'episode 2 seed 12 time_limit length 8: no loop' loops.txt; \
+   tail -n 1 loops.txt | grep -qx '3 episodes (time_limit), 2 loop (period: 1 x 1, 1 x 2)'")
