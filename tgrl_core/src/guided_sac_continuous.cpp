@@ -223,7 +223,7 @@ void GuidedSacContinuous::load_init_policy(const std::string& path) {
 
 void GuidedSacContinuous::load_policy(const std::string& path) { copy_actor_file(path, 0, false); }
 
-void GuidedSacContinuous::copy_actor_file(const std::string& path, int64_t extra_inputs, bool into_aux) {
+void GuidedSacContinuous::copy_actor_file(const std::string& path, int64_t extra, bool into_aux) {
   auto fail = [&](const std::string& what) { return InitPolicyError("policy file '" + path + "': " + what); };
   ActorFile m;
   SeqNet src = [&] {
@@ -233,7 +233,6 @@ void GuidedSacContinuous::copy_actor_file(const std::string& path, int64_t extra
       throw InitPolicyError(e.what());
     }
   }();
-  const int64_t extra = extra_inputs;
   if (extra > 0) {
     if (ctx_.obs.is_image() || m.obs.is_image())
       throw fail("init_policy_new_inputs needs flat observations, not images");

@@ -130,9 +130,9 @@ class GuidedSacContinuous : public GuidedLearner {
   };
   Sample sample(SeqNet& net, const PackedInput& in);
   void load_init_policy(const std::string& path);  // throws InitPolicyError
-  /// Checks an actor file against this learner (observation, or it minus `extra_inputs` new ones;
+  /// Checks an actor file against this learner (observation, or it minus `extra` new ones;
   /// actions; network; log_std bounds) and copies its weights into pi, and into pi_R if `into_aux`.
-  void copy_actor_file(const std::string& path, int64_t extra_inputs, bool into_aux);
+  void copy_actor_file(const std::string& path, int64_t extra, bool into_aux);
   PackedInput to_input(const SequenceBatch& b) const;
   ContinuousSacConfig cfg_;
   ActionScale scale_;
