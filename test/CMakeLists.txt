@@ -81,12 +81,16 @@ add_test(NAME checkpoint_tool COMMAND bash -c
    ! $k strip-buffer s.tgrl y.tgrl 2>err.txt; grep -q 'no buffer section' err.txt")
 
 # tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
-# value is refused with the key named.
+# value is refused with the key named. --compare: slip's labels keep the oracle's argmax on every
+# state; the lava-committed mode's agree with it on a minority (~0.21); a bad value is refused.
 add_test(NAME teacher_eval_tool COMMAND bash -c
   "set -e; t=$<TARGET_FILE:tgrl_teacher_eval>; c=${PROJECT_SOURCE_DIR}/config/lava_crossing/tsl.yaml; \
    $t --config $c --episodes 200 | grep -q 'success 1.0000'; \
    $t --config $c --episodes 200 teacher.slip=0.12 | grep -q 'success 0\\.[2-5]'; \
-   ! $t --config $c teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt")
+   ! $t --config $c teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt; \
+   $t --config $c --episodes 50 --argmax --compare teacher.slip=0.3 | grep -q 'agree (most likely action) in 1.0000 of'; \
+   $t --config $c --episodes 50 --argmax --compare teacher.success_rate=0 | grep -q 'agree (most likely action) in 0\\.[0-3]'; \
+   ! $t --config $c --compare teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt")
 
 # scripts/pick_policy: scores each kept policy_<env_steps>.pt (two shipped hand teachers here) on
 # selection episodes, picks one, scores the pick on other episodes and writes pick.json; a folder

@@ -2,10 +2,16 @@
 // run config (the other sections are ignored), the teacher's action sampled from its distribution
 // (discrete) or its mean (Box), episodes seeded like the trainer's so the numbers are reproducible.
 // Used to measure what a sub-optimal teacher knob (e.g. lava_crossing `teacher.slip`) gives.
+// With --compare (discrete actions), a second teacher built from the same config plus those
+// overrides labels every state the first one visits, and the share of states where the two
+// labels' most likely actions agree is printed (e.g. how often the lava-committed mode of the
+// commit-at-reset teacher labels the oracle's own action along the oracle's path).
 //   tgrl_teacher_eval --config config/lava_crossing/tsl.yaml [--episodes 1000] [--argmax] teacher.slip=0.2
+//   tgrl_teacher_eval --config config/lava_crossing/tsl.yaml --argmax --compare teacher.success_rate=0
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 #include "tgrl_core/config.hpp"
@@ -20,11 +26,15 @@ int main(int argc, char** argv) {
   int64_t episodes = 1000;
   uint64_t seed_base = 7'000'000;
   bool use_argmax = false;
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides, compare;
   app.add_option("--config", config, "YAML run configuration (its env: and teacher: sections)")->required();
   app.add_option("--episodes", episodes, "episodes")->check(CLI::PositiveNumber);
   app.add_option("--seed-base", seed_base, "episode i uses seed seed_base + i");
   app.add_flag("--argmax", use_argmax, "discrete: act with the most likely action instead of sampling");
+  app.add_option("--compare", compare,
+                 "key=value overrides (after the positional ones) for a second teacher that labels the first one's "
+                 "states; prints how often the two labels' most likely actions agree (discrete)")
+      ->expected(1, -1);
   app.add_option("overrides", overrides, "key=value overrides, e.g. teacher.slip=0.2");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -35,6 +45,19 @@ int main(int argc, char** argv) {
     auto teacher = envs::make_teacher(*env, top.child("teacher"));
     if (!teacher) throw std::invalid_argument(config + ": teacher.name is 'none': nothing to evaluate");
     const bool discrete = env->action_spec().discrete();
+    std::unique_ptr<Teacher> other;
+    if (!compare.empty()) {
+      if (!discrete) throw std::invalid_argument("--compare needs a discrete action space");
+      YAML::Node root2 = load_yaml_file(config);
+      for (const auto& o : overrides) apply_override(root2, o);
+      for (const auto& o : compare) apply_override(root2, o);
+      ConfigReader top2(root2, config);
+      auto env2 = envs::make_env(top2.child("env"));  // the teacher factory checks the env's name
+      other = envs::make_teacher(*env2, top2.child("teacher"));
+      if (!other) throw std::invalid_argument("--compare: teacher.name is 'none'");
+    }
+    auto argmax = [](const ActionDist& d) { return std::max_element(d.probs.begin(), d.probs.end()) - d.probs.begin(); };
+    int64_t compared = 0, agreed = 0;
     std::mt19937_64 rng(seed_base);
     int64_t successes = 0, steps = 0, timeouts = 0;
     double ret = 0;
@@ -42,12 +65,17 @@ int main(int argc, char** argv) {
       const uint64_t seed = seed_base + static_cast<uint64_t>(i);
       Observation o = env->reset(seed);
       teacher->reset(teacher_seed(seed));
+      if (other) other->reset(teacher_seed(seed));
       StepResult r;
       do {
         const ActionDist d = teacher->act(o.teacher);
+        if (other) {
+          ++compared;
+          agreed += argmax(other->act(o.teacher)) == argmax(d);
+        }
         Vec a;
         if (discrete) {
-          const int64_t k = use_argmax ? std::max_element(d.probs.begin(), d.probs.end()) - d.probs.begin()
+          const int64_t k = use_argmax ? argmax(d)
                                        : std::discrete_distribution<int64_t>(d.probs.begin(), d.probs.end())(rng);
           a = {static_cast<float>(k)};
         } else {
@@ -65,6 +93,12 @@ int main(int argc, char** argv) {
                 static_cast<long long>(episodes), static_cast<double>(successes) / episodes,
                 static_cast<double>(episodes - successes - timeouts) / episodes,
                 static_cast<double>(timeouts) / episodes, ret / episodes, static_cast<double>(steps) / episodes);
+    if (other) {
+      std::string with;
+      for (const auto& o : compare) with += (with.empty() ? "" : " ") + o;
+      std::printf("compare %s: labels agree (most likely action) in %.4f of %lld visited states\n", with.c_str(),
+                  static_cast<double>(agreed) / static_cast<double>(compared), static_cast<long long>(compared));
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tgrl_teacher_eval: %s\n", e.what());
