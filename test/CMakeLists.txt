@@ -82,7 +82,8 @@ add_test(NAME checkpoint_tool COMMAND bash -c
 
 # tgrl_teacher_eval: the oracle acting on its own always succeeds; a slipping one does not; a bad
 # value is refused with the key named. --compare: slip's labels keep the oracle's argmax on every
-# state; the lava-committed mode's agree with it on a minority (~0.21); a bad value is refused.
+# state; the lava-committed mode's agree with it on a minority (~0.21); a bad value, or a key outside
+# teacher.*, is refused.
 add_test(NAME teacher_eval_tool COMMAND bash -c
   "set -e; t=$<TARGET_FILE:tgrl_teacher_eval>; c=${PROJECT_SOURCE_DIR}/config/lava_crossing/tsl.yaml; \
    $t --config $c --episodes 200 | grep -q 'success 1.0000'; \
@@ -90,7 +91,8 @@ add_test(NAME teacher_eval_tool COMMAND bash -c
    ! $t --config $c teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt; \
    $t --config $c --episodes 50 --argmax --compare teacher.slip=0.3 | grep -q 'agree (most likely action) in 1.0000 of'; \
    $t --config $c --episodes 50 --argmax --compare teacher.success_rate=0 | grep -q 'agree (most likely action) in 0\\.[0-3]'; \
-   ! $t --config $c --compare teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt")
+   ! $t --config $c --compare teacher.slip=2 2>err.txt; grep -q 'teacher.slip' err.txt; \
+   ! $t --config $c --compare env.max_steps=10 2>err.txt; grep -q 'only teacher' err.txt")
 
 # scripts/pick_policy: scores each kept policy_<env_steps>.pt (two shipped hand teachers here) on
 # selection episodes, picks one, scores the pick on other episodes and writes pick.json; a folder

@@ -32,14 +32,20 @@ int main(int argc, char** argv) {
   app.add_option("--seed-base", seed_base, "episode i uses seed seed_base + i");
   app.add_flag("--argmax", use_argmax, "discrete: act with the most likely action instead of sampling");
   app.add_option("--compare", compare,
-                 "key=value overrides (after the positional ones) for a second teacher that labels the first one's "
+                 "teacher.key=value overrides (after the positional ones) for a second teacher that labels the first one's "
                  "states; prints how often the two labels' most likely actions agree (discrete)")
       ->expected(1, -1);
   app.add_option("overrides", overrides, "key=value overrides, e.g. teacher.slip=0.2");
   CLI11_PARSE(app, argc, argv);
   try {
-    YAML::Node root = load_yaml_file(config);
-    for (const auto& o : overrides) apply_override(root, o);
+    // The config with the positional overrides, then `extra` (--compare's) on top.
+    auto load = [&](const std::vector<std::string>& extra) {
+      YAML::Node root = load_yaml_file(config);
+      for (const auto& o : overrides) apply_override(root, o);
+      for (const auto& o : extra) apply_override(root, o);
+      return root;
+    };
+    YAML::Node root = load({});
     ConfigReader top(root, config);
     auto env = envs::make_env(top.child("env"));
     auto teacher = envs::make_teacher(*env, top.child("teacher"));
@@ -48,12 +54,12 @@ int main(int argc, char** argv) {
     std::unique_ptr<Teacher> other;
     if (!compare.empty()) {
       if (!discrete) throw std::invalid_argument("--compare needs a discrete action space");
-      YAML::Node root2 = load_yaml_file(config);
-      for (const auto& o : overrides) apply_override(root2, o);
-      for (const auto& o : compare) apply_override(root2, o);
+      for (const auto& o : compare)
+        if (o.rfind("teacher.", 0) != 0)
+          throw std::invalid_argument("--compare " + o + ": only teacher.* keys (the second teacher labels this env's states)");
+      YAML::Node root2 = load(compare);
       ConfigReader top2(root2, config);
-      auto env2 = envs::make_env(top2.child("env"));  // the teacher factory checks the env's name
-      other = envs::make_teacher(*env2, top2.child("teacher"));
+      other = envs::make_teacher(*env, top2.child("teacher"));
       if (!other) throw std::invalid_argument("--compare: teacher.name is 'none'");
     }
     auto argmax = [](const ActionDist& d) { return std::max_element(d.probs.begin(), d.probs.end()) - d.probs.begin(); };
