@@ -26,6 +26,13 @@ using namespace tgrl;
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------- Lagrange multiplier
+TEST(Types, ArgmaxTakesTheFirstLargestAndRejectsEmpty) {
+  EXPECT_EQ(argmax(Vec{0.1f, 0.7f, 0.2f}), 1);
+  EXPECT_EQ(argmax(Vec{0.4f, 0.2f, 0.4f}), 0) << "a tie goes to the lowest index";
+  EXPECT_EQ(argmax(Vec{-3.0f}), 0);
+  EXPECT_THROW(argmax(Vec{}), std::invalid_argument);
+}
+
 TEST(Lagrange, MainBetterLowersLambdaRaisesCoef) {
   LagrangeMultiplier l({3.0, 9.0, 0.1, 0.0});
   const double c0 = l.coef();

@@ -19,6 +19,7 @@
 #include "tgrl_envs/registry.hpp"
 
 using tgrl::Vec;
+using tgrl::argmax;
 using tgrl::envs::LavaCrossing;
 using tgrl::envs::LavaCrossingConfig;
 using tgrl::envs::LavaCrossingOracle;
@@ -40,8 +41,6 @@ std::unique_ptr<tgrl::Env> env_from(const std::string& yaml) {
 std::unique_ptr<tgrl::Teacher> teacher_from(const tgrl::Env& env, const std::string& yaml) {
   return tgrl::envs::make_teacher(env, tgrl::ConfigReader(YAML::Load(yaml), "test", "teacher"));
 }
-
-int argmax(const Vec& v) { return static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin()); }
 
 LavaCrossingConfig lava_vector(int rivers = 10) {
   LavaCrossingConfig c;

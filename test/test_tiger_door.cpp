@@ -17,6 +17,7 @@
 #include "tgrl_envs/tiger_door.hpp"
 
 using tgrl::Vec;
+using tgrl::argmax;
 using tgrl::envs::GridCell;
 using tgrl::envs::TigerDoor;
 using tgrl::envs::TigerDoorConfig;
@@ -76,8 +77,6 @@ Rollout run(TigerDoor& env, const std::vector<float>& actions) {
   }
   return r;
 }
-
-int argmax(const Vec& v) { return static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin()); }
 
 // Channel values of pixel (px, py) of a CHW 3x42x42 image.
 std::array<float, 3> pixel(const Vec& img, int px, int py) {

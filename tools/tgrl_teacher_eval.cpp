@@ -62,7 +62,6 @@ int main(int argc, char** argv) {
       other = envs::make_teacher(*env, top2.child("teacher"));
       if (!other) throw std::invalid_argument("--compare: teacher.name is 'none'");
     }
-    auto argmax = [](const ActionDist& d) { return std::max_element(d.probs.begin(), d.probs.end()) - d.probs.begin(); };
     int64_t compared = 0, agreed = 0;
     std::mt19937_64 rng(seed_base);
     int64_t successes = 0, steps = 0, timeouts = 0;
@@ -77,11 +76,11 @@ int main(int argc, char** argv) {
         const ActionDist d = teacher->act(o.teacher);
         if (other) {
           ++compared;
-          agreed += argmax(other->act(o.teacher)) == argmax(d);
+          agreed += argmax(other->act(o.teacher).probs) == argmax(d.probs);
         }
         Vec a;
         if (discrete) {
-          const int64_t k = use_argmax ? argmax(d)
+          const int64_t k = use_argmax ? argmax(d.probs)
                                        : std::discrete_distribution<int64_t>(d.probs.begin(), d.probs.end())(rng);
           a = {static_cast<float>(k)};
         } else {

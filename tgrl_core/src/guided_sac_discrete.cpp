@@ -29,7 +29,7 @@ class SeqActor : public Actor {
     dist_.assign(pp, pp + K_);
     int64_t a = 0;
     if (deterministic) {
-      a = std::max_element(dist_.begin(), dist_.end()) - dist_.begin();
+      a = argmax(dist_);
     } else if (std::uniform_real_distribution<double>(0, 1)(rng) < eps_) {
       a = std::uniform_int_distribution<int64_t>(0, K_ - 1)(rng);
     } else {

@@ -48,7 +48,6 @@ namespace {
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-int64_t argmax(const Vec& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
 constexpr uint64_t kEstimateSeedBase = 3000000019ULL;  // + iteration * 100003 + i: the greedy estimator's episodes
 
 // An episode lost on the way (EpisodeAborted: a remote sim or teacher timed out, a label is

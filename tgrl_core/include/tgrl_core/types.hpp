@@ -1,5 +1,6 @@
 // Plain value types shared by environments, teachers and algorithms. No ROS, no torch.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -9,6 +10,12 @@
 namespace tgrl {
 
 using Vec = std::vector<float>;
+
+/// Index of the largest element; ties go to the lowest index (a discrete distribution's greedy action).
+inline int64_t argmax(const Vec& v) {
+  if (v.empty()) throw std::invalid_argument("argmax of an empty vector");
+  return std::max_element(v.begin(), v.end()) - v.begin();
+}
 
 /// Shape of an observation: {D} for a vector, {C, H, W} for an image (row-major, CHW).
 struct ObsSpec {
