@@ -25,7 +25,7 @@
 using namespace tgrl;
 namespace fs = std::filesystem;
 
-// ---------------------------------------------------------------- Lagrange multiplier
+// ---------------------------------------------------------------- value types
 TEST(Types, ArgmaxTakesTheFirstLargestAndRejectsEmpty) {
   EXPECT_EQ(argmax(Vec{0.1f, 0.7f, 0.2f}), 1);
   EXPECT_EQ(argmax(Vec{0.4f, 0.2f, 0.4f}), 0) << "a tie goes to the lowest index";
@@ -33,6 +33,7 @@ TEST(Types, ArgmaxTakesTheFirstLargestAndRejectsEmpty) {
   EXPECT_THROW(argmax(Vec{}), std::invalid_argument);
 }
 
+// ---------------------------------------------------------------- Lagrange multiplier
 TEST(Lagrange, MainBetterLowersLambdaRaisesCoef) {
   LagrangeMultiplier l({3.0, 9.0, 0.1, 0.0});
   const double c0 = l.coef();
